@@ -6,8 +6,11 @@ Python process, as a user's ``aerorep build`` is, so the imports (numpy, matplot
 WeasyPrint, ...) are counted. Inside it the build's progress callback marks the stages;
 a stage's time runs from its message to the next one; the data files and the writing of
 the folder, which have no message of their own, are marked by wrapping the two functions.
+The build runs in up to 2 processes as ``aerorep build`` does (aerorep.parallel: WeasyPrint's
+import, the drag-loss studies, the dispersed flights and half the figures in a second
+process); ``--jobs 1`` measures the one-process build.
 Prints each stage and the total, median of 3 runs; nothing is asserted.
-Run: python benchmarks/bench_build.py [VEHICLE.yaml] [--runs N]
+Run: python benchmarks/bench_build.py [VEHICLE.yaml] [--runs N] [--jobs N]
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ DEFAULT = ROOT / "vehicles" / "sounding_rocket_m4.yaml"
 TARGET_S = 10.0
 
 
-def one_run(vehicle_file: Path, out: Path) -> list[tuple[str, float]]:
+def one_run(vehicle_file: Path, out: Path, jobs: int | None) -> list[tuple[str, float]]:
     """One build in this process; returns (stage, seconds) in order."""
     stages: list[tuple[str, float]] = []
     mark = time.perf_counter()
@@ -55,9 +58,14 @@ def one_run(vehicle_file: Path, out: Path) -> list[tuple[str, float]]:
     build.data_files = marked("data files (coefficients.csv, drag.csv, ...)", build.data_files)
     build.write_folder_atomically = marked("writing the report folder",
                                            build.write_folder_atomically)
-    stage("load and check the vehicle file")
-    vehicle = aerorep.load_vehicle(vehicle_file)
-    build_report(vehicle, out, pdf=True, progress=stage)
+    from aerorep import parallel
+    from aerorep.build import pdf_renderer
+
+    # as `aerorep build` does: WeasyPrint starts loading before the vehicle file is read
+    with parallel.lanes(jobs), pdf_renderer(True) as pdf:
+        stage("load and check the vehicle file")
+        vehicle = aerorep.load_vehicle(vehicle_file)
+        build_report(vehicle, out, pdf=pdf, progress=stage, jobs=jobs)
     stage("done")
     stages.pop()
     return stages
@@ -67,10 +75,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("vehicle", nargs="?", type=Path, default=DEFAULT)
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="processes (default: aerorep's own choice, 2 on 2 cores)")
     parser.add_argument("--once", type=Path, help=argparse.SUPPRESS)  # worker: out folder
     args = parser.parse_args()
     if args.once:
-        print(json.dumps(one_run(args.vehicle, args.once)))
+        print(json.dumps(one_run(args.vehicle, args.once, args.jobs)))
         return
 
     runs: list[list[tuple[str, float]]] = []
@@ -79,14 +89,20 @@ def main() -> None:
         for i in range(args.runs):
             start = time.perf_counter()
             done = subprocess.run([sys.executable, __file__, str(args.vehicle), "--once",
-                                   str(Path(tmp) / f"run{i}")],
+                                   str(Path(tmp) / f"run{i}")]
+                                  + ([] if args.jobs is None else ["--jobs", str(args.jobs)]),
                                   check=True, capture_output=True, text=True)
             walls.append(time.perf_counter() - start)
             runs.append([tuple(s) for s in json.loads(done.stdout.splitlines()[-1])])
             files = sorted(p.name for p in (Path(tmp) / f"run{i}").iterdir())
     names = [name for name, _ in runs[0]]
+    from aerorep import parallel
+
+    jobs = args.jobs if args.jobs is not None else parallel.available_jobs()
     print(f"aerorep build {args.vehicle.relative_to(ROOT) if args.vehicle.is_relative_to(ROOT) else args.vehicle}"
-          f" (PDF included), median of {args.runs} runs, each a fresh process:")
+          f" (PDF included), {jobs} process(es), median of {args.runs} runs, each a fresh "
+          "process. With more than one, the stages overlap: a stage's time is the main "
+          "process's, and waiting for a worker counts where it waits:")
     width = max(len(n) for n in names)
     for k, name in enumerate(names):
         times = [run[k][1] for run in runs if len(run) > k]

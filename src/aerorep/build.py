@@ -7,6 +7,7 @@ and never destroys the previous one.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -15,6 +16,7 @@ from collections.abc import Callable
 from datetime import datetime
 from pathlib import Path
 
+from aerorep import parallel
 from aerorep.errors import AerorepError
 from aerorep.vehicle.model import Vehicle
 
@@ -35,10 +37,17 @@ def default_output_dir(vehicle: Vehicle) -> Path:
 
 def build_stack_report(stack, out: str | Path | None = None, *, pdf: bool = True,
                        progress: Callable[[str], None] | None = None,
-                       timestamp: datetime | None = None, openrocket=None) -> Path:
+                       timestamp: datetime | None = None, openrocket=None,
+                       jobs: int | None = None) -> Path:
     """:func:`build_report` of a multi-stage vehicle (:class:`~aerorep.vehicle.stack.Stack`):
     the whole stack's geometry, mass, aerodynamics and drag, the staged flight, and the
     stability of every configuration that flies."""
+    with parallel.lanes(jobs), _renderer(pdf) as pdf_step:
+        return _build_stack_report(stack, out, pdf_step=pdf_step, progress=progress,
+                                   timestamp=timestamp, openrocket=openrocket)
+
+
+def _build_stack_report(stack, out, *, pdf_step, progress, timestamp, openrocket) -> Path:
     import dataclasses
 
     from aerorep.results import compute_results
@@ -63,13 +72,14 @@ def build_stack_report(stack, out: str | Path | None = None, *, pdf: bool = True
         if comparison is not None:
             frame = comparison.frame[comparison.frame["time_s"] < end].reset_index(drop=True)
             comparison = dataclasses.replace(comparison, frame=frame) if len(frame) else None
-    return _render_and_write(results, out, pdf=pdf, say=say, timestamp=timestamp,
+    return _render_and_write(results, out, pdf_step=pdf_step, say=say, timestamp=timestamp,
                              stack=stacked, openrocket=comparison)
 
 
 def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool = True,
                  progress: Callable[[str], None] | None = None,
-                 timestamp: datetime | None = None, openrocket=None) -> Path:
+                 timestamp: datetime | None = None, openrocket=None,
+                 jobs: int | None = None) -> Path:
     """Compute everything for ``vehicle`` and write its report folder.
 
     Parameters
@@ -79,8 +89,9 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
     out : path, optional
         Destination folder; default ``reports/<name>/``. An existing folder is
         replaced only if it is empty or holds an earlier aerorep report.
-    pdf : bool
-        Also render ``report.pdf`` (needs WeasyPrint's system libraries).
+    pdf : bool or renderer
+        Also render ``report.pdf`` (needs WeasyPrint's system libraries); or a renderer
+        from :func:`pdf_renderer`, started earlier.
     progress : callable, optional
         Called with a short message before each long step.
     timestamp : datetime, optional
@@ -88,6 +99,10 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
     openrocket : OrkImport, optional
         The OpenRocket design the vehicle was imported from: with stored simulation data
         the report gains the section "OpenRocket comparison".
+    jobs : int, optional
+        Processes the build may use (:func:`aerorep.parallel.lanes`; default: up to 2 where
+        the platform can fork, or ``AEROREP_JOBS``). 1 computes everything in this process;
+        the report is the same either way.
 
     Returns
     -------
@@ -98,27 +113,53 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
 
     if isinstance(vehicle, Stack):
         return build_stack_report(vehicle, out, pdf=pdf, progress=progress, timestamp=timestamp,
-                                  openrocket=openrocket)
+                                  openrocket=openrocket, jobs=jobs)
     say = progress or (lambda message: None)
     out = Path(out) if out is not None else default_output_dir(vehicle)
     _check_destination(out)
     from aerorep.results import compute_results
 
-    say("computing mass properties, aerodynamic coefficients, drag and the flight")
-    results = compute_results(vehicle)
-    dispersion = None
-    if vehicle.dispersion is not None:
-        from aerorep.studies.dispersion import run_dispersion
+    with parallel.lanes(jobs), _renderer(pdf) as pdf_step:
+        dispersed = None
+        if vehicle.dispersion is not None:
+            from aerorep.studies.dispersion import run_dispersion
 
-        say(f"flying {BUILD_DISPERSION_FLIGHTS} dispersed flights")
-        dispersion = run_dispersion(vehicle, BUILD_DISPERSION_FLIGHTS, seed=0)
-    comparison = None
-    if openrocket is not None:
-        from aerorep.openrocket_compare import compare_with_openrocket
+            say(f"flying {BUILD_DISPERSION_FLIGHTS} dispersed flights")
+            dispersed = parallel.in_background(run_dispersion, vehicle,
+                                               BUILD_DISPERSION_FLIGHTS, seed=0)
+        say("computing mass properties, aerodynamic coefficients, drag and the flight")
+        results = compute_results(vehicle)
+        dispersion = dispersed.result() if dispersed is not None else None
+        comparison = None
+        if openrocket is not None:
+            from aerorep.openrocket_compare import compare_with_openrocket
 
-        comparison = compare_with_openrocket(results, openrocket)
-    return _render_and_write(results, out, pdf=pdf, say=say, timestamp=timestamp,
-                             openrocket=comparison, dispersion=dispersion)
+            comparison = compare_with_openrocket(results, openrocket)
+        return _render_and_write(results, out, pdf_step=pdf_step, say=say,
+                                 timestamp=timestamp, openrocket=comparison,
+                                 dispersion=dispersion)
+
+
+@contextlib.contextmanager
+def pdf_renderer(pdf: bool = True):
+    """The PDF renderer of a build, with WeasyPrint's import started now (in a second
+    process inside :func:`aerorep.parallel.lanes`, :func:`aerorep.parallel.waiting_for_input`);
+    None when ``pdf`` is false. ``aerorep build`` starts it before reading the vehicle file
+    and hands it to :func:`build_report` as ``pdf``."""
+    if not pdf:
+        yield None
+        return
+    from aerorep.report.render import prepare_pdf, render_pdf
+
+    with parallel.waiting_for_input(render_pdf, prepare=prepare_pdf) as step:
+        yield step
+
+
+def _renderer(pdf):
+    """``pdf`` as a context: a started :func:`pdf_renderer` is used as it is."""
+    if isinstance(pdf, bool) or pdf is None:
+        return pdf_renderer(bool(pdf))
+    return contextlib.nullcontext(pdf)
 
 
 #: Dispersed flights ``aerorep build`` flies when the vehicle file has ``dispersion:``
@@ -126,30 +167,30 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
 BUILD_DISPERSION_FLIGHTS = 500
 
 
-def _render_and_write(results, out: Path, *, pdf: bool, say, timestamp, openrocket=None,
+def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocket=None,
                       stack=None, dispersion=None) -> Path:
     from aerorep.report.context import build_context
-    from aerorep.report.render import render_html, render_pdf
+    from aerorep.report.render import render_html
 
     say("drawing figures")
     context = build_context(results, timestamp=timestamp, openrocket=openrocket, stack=stack,
                             dispersion=dispersion)
     say("rendering HTML")
     html = render_html(context)
-    pdf_bytes = None
-    if pdf:
+    if pdf_step is not None:
         say("rendering PDF")
-        pdf_bytes = render_pdf(html)
+        pdf_step.send(html)  # rendered while the data files are made
     files = {
         "index.html": html.encode("utf-8"),
         "summary.json": (json.dumps(context.summary, indent=2, sort_keys=False) + "\n").encode(),
     }
-    if pdf_bytes is not None:
-        files["report.pdf"] = pdf_bytes
     files.update(data_files(results))
     if dispersion is not None:
         files["dispersion.csv"] = dispersion.to_frame().to_csv(
             index=False, float_format="%.8g").encode()
+    if pdf_step is not None:
+        say("finishing the PDF")
+        files["report.pdf"] = pdf_step.result()
     write_folder_atomically(out, files)
     return out
 

@@ -53,16 +53,26 @@ def _cmd_check(args) -> int:
 
 
 def _cmd_build(args) -> int:
-    from aerorep.build import build_report
+    from aerorep import parallel
+    from aerorep.build import build_report, pdf_renderer
 
     say = _progress(args.quiet)
-    say(f"reading {args.vehicle}")
-    vehicle, imported = _load(args.vehicle, args.motor_dir, with_import=True)
-    out = build_report(vehicle, args.output, pdf=not args.no_pdf, progress=say,
-                       openrocket=imported)
+    # WeasyPrint loads in a second process while the vehicle file is read and computed
+    with parallel.lanes(args.jobs), pdf_renderer(not args.no_pdf) as pdf:
+        say(f"reading {args.vehicle}")
+        vehicle, imported = _load(args.vehicle, args.motor_dir, with_import=True)
+        out = build_report(vehicle, args.output, pdf=pdf if pdf is not None else False,
+                           progress=say, openrocket=imported, jobs=args.jobs)
     say(f"wrote {out}/")
     print(str(out))
     return EXIT_OK
+
+
+def _positive_int(text: str) -> int:
+    if not text.strip().isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of processes, 1 or more, "
+                                         f"got {text[:40]!r}")
+    return int(text)
 
 
 def _parse_list(text: str, what: str) -> list[float]:
@@ -378,6 +388,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="folder of .eng motor files for an .ork design (repeatable)")
     p.add_argument("--no-pdf", action="store_true", help="write the HTML and JSON only")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress messages on stderr")
+    p.add_argument("-j", "--jobs", type=_positive_int, default=None, metavar="N",
+                   help="processes to use (default: 2 where there are 2 cores, or "
+                        "AEROREP_JOBS); 1 computes everything in one process")
     p.set_defaults(func=_cmd_build)
 
     p = sub.add_parser("check", parents=[common],

@@ -49,6 +49,10 @@ class InputError(AerorepError):
         self.expected = expected
         super().__init__(self._format())
 
+    def __reduce__(self):  # pickled whole (key path and all) from a worker process
+        return (_rebuild_input_error, (type(self), self.problem, self.file, self.key,
+                                       self.line, self.expected))
+
     def _format(self) -> str:
         where = ""
         if self.file:
@@ -65,6 +69,10 @@ class InputError(AerorepError):
         if self.expected:
             message += f" (expected {self.expected})"
         return message
+
+
+def _rebuild_input_error(cls, problem, file, key, line, expected):
+    return cls(problem, file=file, key=key, line=line, expected=expected)
 
 
 class MotorFileError(InputError):

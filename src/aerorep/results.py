@@ -187,6 +187,10 @@ def report_mach_range(design_mach: float) -> float:
 def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
     """Mass properties, coefficients, drag, static margins and (``fly``) the flight of
     ``vehicle`` with the stability along it."""
+    from aerorep import parallel
+
+    # the drag-loss studies need only the vehicle: in a second process when allowed
+    studies = parallel.in_background(drag_loss_studies, vehicle, optimum=fly)
     motor = vehicle.motor
     liftoff = mass_properties(vehicle, np.array([0.0]))
     burnout = mass_properties(vehicle, np.array([motor.burn_time]))
@@ -203,14 +207,7 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
     cgs = (float(liftoff.cg[0]), float(burnout.cg[0]))
     drag = compute_drag(vehicle, top)
     flown = fly_vehicle(vehicle, table) if fly else {}
-    from aerorep.studies.drag_loss import vehicle_drag_figures, vehicle_drag_loss_study
-
-    own = vehicle_drag_figures(vehicle)  # the map's grid brackets the vehicle's own point
-    drag_loss = vehicle_drag_loss_study(
-        vehicle, zero_lift_drag_function(vehicle),
-        psi0=np.linspace(1.5, max(10.0, 1.25 * own.psi0), 40),
-        K_m2_per_MN=np.linspace(0.0, max(30.0, 1.25 * own.K_m2_per_MN), 8))
-    optimum = optimum_thrust_programme_of(vehicle, own) if fly else None
+    drag_loss, optimum = studies.result()
     return Results(
         optimum_thrust=optimum,
         vehicle=vehicle,
@@ -225,6 +222,19 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
         drag_loss=drag_loss,
         **flown,
     )
+
+
+def drag_loss_studies(vehicle: Vehicle, *, optimum: bool = True):
+    """The drag-loss study of ``vehicle`` (the K-psi0 grid around its own point, Fig. 14.8)
+    and, with ``optimum``, its optimum thrust programme: ``(study, programme or None)``."""
+    from aerorep.studies.drag_loss import vehicle_drag_figures, vehicle_drag_loss_study
+
+    own = vehicle_drag_figures(vehicle)  # the map's grid brackets the vehicle's own point
+    study = vehicle_drag_loss_study(
+        vehicle, zero_lift_drag_function(vehicle),
+        psi0=np.linspace(1.5, max(10.0, 1.25 * own.psi0), 40),
+        K_m2_per_MN=np.linspace(0.0, max(30.0, 1.25 * own.K_m2_per_MN), 8))
+    return study, (optimum_thrust_programme_of(vehicle, own) if optimum else None)
 
 
 def optimum_thrust_programme_of(vehicle: Vehicle, own):

@@ -132,11 +132,12 @@ def test_failed_build_keeps_the_previous_report(tmp_path, monkeypatch):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
-def test_same_inputs_same_html_and_summary(tmp_path, monkeypatch):
+def test_same_inputs_same_html_and_summary_in_one_process_or_two(tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
     vehicle = aerorep.load_vehicle(ROOT / "vehicles" / "hpr_k650.yaml")
-    a = build_report(vehicle, tmp_path / "a", pdf=False)
-    b = build_report(vehicle, tmp_path / "b", pdf=False)
+    # jobs 2: the studies, the dispersed flights and half the figures in forked workers
+    a = build_report(vehicle, tmp_path / "a", pdf=False, jobs=1)
+    b = build_report(vehicle, tmp_path / "b", pdf=False, jobs=2)
     for name in ("index.html", "summary.json"):
         assert (a / name).read_bytes() == (b / name).read_bytes()
     assert "2023-11-14" in (a / "index.html").read_text()

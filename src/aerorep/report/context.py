@@ -71,6 +71,24 @@ def build_context(results: Results, *, timestamp: datetime | None = None,
                   openrocket=None, stack=None, dispersion=None) -> ReportContext:
     """Format ``results`` into the report's tables, figures and summary.
 
+    The figures are drawn together at the end (:func:`aerorep.report.figures.draw`), in
+    parallel inside :func:`aerorep.parallel.lanes`. See :func:`_context` for the rest.
+    """
+    with figures.drawn_later() as pending:
+        context = _context(results, timestamp=timestamp, openrocket=openrocket, stack=stack,
+                           dispersion=dispersion)
+    drawn = figures.draw(pending)
+    for section in context.sections + context.appendices:
+        section.items[:] = [FigureData(item.key, item.caption, drawn[id(item.svg)])
+                            if isinstance(item, FigureData) and id(item.svg) in drawn else item
+                            for item in section.items]
+    return context
+
+
+def _context(results: Results, *, timestamp: datetime | None = None,
+             openrocket=None, stack=None, dispersion=None) -> ReportContext:
+    """Format ``results`` into the report's tables, figures and summary.
+
     ``openrocket``: an :class:`~aerorep.openrocket_compare.OpenRocketComparison` (section
     "OpenRocket comparison"). ``stack``: the :class:`~aerorep.results_stack.StackResults` of
     a multi-stage vehicle, whose configuration 1 (the whole stack) ``results`` describes,

@@ -6,9 +6,11 @@ string for the self-contained HTML and the PDF.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import re
+from collections.abc import Iterator
 
 import matplotlib as mpl
 import numpy as np
@@ -52,8 +54,69 @@ def _figure(height: float, width: float = PAGE_WIDTH_IN) -> Figure:
         return Figure(figsize=(width, height), layout="constrained")
 
 
+class PendingFigure:
+    """A figure handed to :func:`to_svg` inside :func:`drawn_later`: drawn by :func:`draw`."""
+
+    __slots__ = ("figure",)
+
+    def __init__(self, figure: Figure) -> None:
+        self.figure = figure
+
+    def __str__(self) -> str:
+        raise RuntimeError("internal error: a figure of the report was never drawn")
+
+
+_pending: list[PendingFigure] | None = None  # collecting, inside drawn_later()
+
+
+@contextlib.contextmanager
+def drawn_later() -> Iterator[list[PendingFigure]]:
+    """Inside, :func:`to_svg` returns a :class:`PendingFigure` and collects it in the list
+    yielded, for :func:`draw` to draw them all at once (in parallel where allowed)."""
+    global _pending
+    previous, _pending = _pending, []
+    try:
+        yield _pending
+    finally:
+        _pending = previous
+
+
+def draw(pending: list[PendingFigure]) -> dict[int, str]:
+    """The SVG of each pending figure, by ``id()`` of its :class:`PendingFigure`.
+
+    Inside :func:`aerorep.parallel.lanes` a forked child draws about half of them (split
+    by their number of axes, which is most of the cost) while this process draws the rest.
+    """
+    from aerorep import parallel
+
+    if not pending:
+        return {}
+    if not parallel.parallel() or len(pending) < 2:
+        return {id(p): _svg_text(p.figure) for p in pending}
+    here: list[PendingFigure] = []
+    there: list[PendingFigure] = []
+    load = [0, 0]
+    for p in sorted(pending, key=lambda p: -len(p.figure.axes)):
+        side = 0 if load[0] <= load[1] else 1
+        (here, there)[side].append(p)
+        load[side] += max(1, len(p.figure.axes))
+    child = parallel.in_background(lambda: [_svg_text(p.figure) for p in there])
+    drawn = {id(p): _svg_text(p.figure) for p in here}
+    drawn.update(zip((id(p) for p in there), child.result()))
+    return drawn
+
+
 def to_svg(fig: Figure) -> str:
-    """The figure as an inline SVG element (no XML prologue, scalable width)."""
+    """The figure as an inline SVG element (no XML prologue, scalable width); inside
+    :func:`drawn_later`, a :class:`PendingFigure` to be drawn by :func:`draw`."""
+    if _pending is not None:
+        pending = PendingFigure(fig)
+        _pending.append(pending)
+        return pending  # type: ignore[return-value]  # replaced by its SVG before rendering
+    return _svg_text(fig)
+
+
+def _svg_text(fig: Figure) -> str:
     buf = io.StringIO()
     with mpl.rc_context(STYLE):
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})

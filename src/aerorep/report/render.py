@@ -70,8 +70,13 @@ def pdf_html(html: str) -> str:
     return _INLINE_SVG.sub(_svg_as_image, html)
 
 
-def render_pdf(html: str) -> bytes:
-    """The report as PDF bytes, rendered by WeasyPrint from ``html`` (:func:`pdf_html`)."""
+def prepare_pdf() -> None:
+    """Import WeasyPrint and let it find its fonts (about 1.5 s, the first time in a
+    process): a build does this in a second process while it computes."""
+    _weasyprint()(string="<p>aerorep</p>").render()
+
+
+def _weasyprint():
     try:
         from weasyprint import HTML
     except (ImportError, OSError) as exc:  # OSError: the Pango system library is missing
@@ -82,4 +87,10 @@ def render_pdf(html: str) -> bytes:
             "libpangoft2-1.0-0', or build without the PDF using --no-pdf") from None
     for name in ("weasyprint", "fontTools", "fontTools.subset"):
         logging.getLogger(name).setLevel(logging.ERROR)
+    return HTML
+
+
+def render_pdf(html: str) -> bytes:
+    """The report as PDF bytes, rendered by WeasyPrint from ``html`` (:func:`pdf_html`)."""
+    HTML = _weasyprint()
     return HTML(string=pdf_html(html), base_url=str(templates_dir())).write_pdf()
