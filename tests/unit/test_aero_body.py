@@ -160,6 +160,60 @@ def test_taylor_maccoll_cone_flow():
             pytest.approx(exact.surface_mach, rel=1e-3)
 
 
+@pytest.mark.parametrize("mach", [1.1, 2.0, 4.63, 10.0])
+def test_cone_tables_match_exact_taylor_maccoll(mach):
+    """The tables' vectorized RK4 sweep against the adaptive (DOP853, rtol 1e-9) solutions.
+
+    * Every node: the flow behind the node's shock by :func:`_cone_behind_shock`. Tolerance
+      1e-7 rad on the cone angle, 1e-6 relative on the surface Mach number and pressure
+      where the shock is at least 2e-3 of (90 deg - mu) past the Mach angle: both solutions
+      are there within 4e-8 of a converged one (DOP853 at rtol 2e-14, LSODA, Radau). On the
+      weaker shocks the start lies so near the singular Mach cone that the reference's own
+      error (rtol 1e-9, amplified up to 1e4 times) reaches 2.4e-5 rad and 8e-5 in the
+      pressure (the sweep stays within 4e-8 of the converged solution): 5e-5 rad, 2e-4.
+    * Between the nodes and within 1e-5 rad of the largest cone (near detachment):
+      :func:`cone_flow_taylor_maccoll`'s solution, integrated again by the sweep at its
+      shock angle, gives its half-angle to 1e-7 rad and its flow to 1e-6.
+    """
+    bse = body_shock_expansion
+    table = bse._cone_table(mach)
+    mu = math.asin(1.0 / mach)
+    first = bse._LINEAR_POINTS + 1
+    for j in range(first, table.angle.size):
+        shock = table.shock[j]
+        angle, surface_mach, pressure = bse._cone_behind_shock(mach, shock)
+        weak = (shock - mu) / (0.5 * math.pi - mu) < 2e-3
+        tol_angle, tol = (5e-5, 2e-4) if weak else (1e-7, 1e-6)
+        assert table.angle[j] == pytest.approx(angle, abs=tol_angle)
+        assert table.surface_mach[j] == pytest.approx(surface_mach, rel=tol)
+        assert table.pressure[j] == pytest.approx(pressure, rel=tol)
+    for half_angle in (0.35 * table.max_angle, 0.7 * table.max_angle, table.max_angle - 1e-5):
+        exact = bse.cone_flow_taylor_maccoll(mach, half_angle)
+        angle, surface_mach, pressure = bse._taylor_maccoll_sweep(mach, exact.shock_angle)
+        assert angle[0] == pytest.approx(half_angle, abs=1e-7)
+        assert surface_mach[0] == pytest.approx(exact.surface_mach, rel=1e-6)
+        assert pressure[0] == pytest.approx(exact.pressure_ratio, rel=1e-6)
+
+
+def test_cone_tables_batch():
+    """A batch's tables are cached for the single-Mach accessor and do not depend on the
+    batch's other Mach numbers; no table below Mach 1."""
+    bse = body_shock_expansion
+    machs = (1.37, 2.91, 5.13)
+    tables = bse.cone_tables(machs)
+    for m, table in zip(machs, tables):
+        assert bse._cone_table(m) is table
+    shocks = bse._sweep_shocks(2.91)
+    alone = bse._taylor_maccoll_sweep(2.91, shocks)
+    together = bse._taylor_maccoll_sweep(
+        np.repeat([1.37, 2.91], shocks.size), np.concatenate((bse._sweep_shocks(1.37), shocks)))
+    for a, b in zip(alone, together):
+        np.testing.assert_allclose(b[shocks.size:], a, rtol=1e-13)
+    assert bse.cone_tables([0.8, 1.0]) == (None, None)
+    with pytest.raises(bse.ShockExpansionNotApplicable):
+        bse._cone_table(1.0)
+
+
 def test_cone_slope_table():
     k = body_shock_expansion.cone_normal_force_slope_kopal
     assert k(3.0, 0.0) == 2.0 and k(8.0, 0.0) == 2.0  # slender-body limit

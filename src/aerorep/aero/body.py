@@ -281,6 +281,7 @@ def _shock_expansion_table(body: Body, reference_area: float) -> _ShockExpansion
     boattail = _boattail_index(body)
     extra = body.parts[boattail].length if boattail is not None else 0.0
     machs, slopes, moments = [], [], []
+    body_shock_expansion.cone_tables(nodes)  # the nodes' cone flows in one integration
     for m in nodes:
         try:
             s, mo = body_shock_expansion.nose_and_cylinder_normal_force_shock_expansion(

@@ -70,7 +70,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -136,9 +135,26 @@ _SWEEP_POWER = 3.0
 _SLENDER_POINTS = 4
 #: Points of linearized slender-cone theory between 0 and the sweep's first cone.
 _LINEAR_POINTS = 3
-#: Tolerances of the Taylor-Maccoll integration (DOP853); the solutions change by under
-#: 1e-6 against 1e-10.
+#: Tolerances of the single Taylor-Maccoll integration (DOP853, :func:`_cone_behind_shock`);
+#: the solutions change by under 1e-6 against 1e-10.
 _TM_RTOL, _TM_ATOL = 1e-9, 1e-12
+#: Steps of the tables' Taylor-Maccoll integration (:func:`_taylor_maccoll_sweep`), in
+#: sigma = ln(theta_s / theta): h = min(_TM_GROWTH (sigma + sigma_0), _TM_MAX_STEP,
+#: _TM_MAX_DTHETA / theta), sigma_0 = D_0 / theta_s the width of the layer behind a weak
+#: shock over which D = b - V_theta^2 (0 on the Mach cone) grows from its value D_0 at the
+#: shock; so the steps grow geometrically (10 % a step) from the shock, and are at most 0.1
+#: in ln(theta) near the axis (slender cones) and 0.025 rad in theta (strong shocks); about
+#: 260 steps for the weakest shock. Fourth order: with twice the steps the error falls 15
+#: times, with half it rises 13 times (to 4e-7).
+_TM_GROWTH, _TM_MAX_STEP, _TM_MAX_DTHETA = 0.1, 0.1, 0.025
+#: theta [rad] where an integration that has not met a cone stops (the end of
+#: :func:`_cone_behind_shock`'s), and a bound on the steps.
+_TM_FLOOR, _TM_MAX_STEPS = 1e-9, 5000
+#: Newton iterations of the last step's landing on V_theta = 0 (each an RK4 step from the
+#: step's start, quadratically convergent from the linear guess).
+_TM_LANDINGS = 3
+#: Mach numbers whose cone tables :data:`_CONE_TABLES` keeps (the oldest are dropped).
+_CONE_CACHE_SIZE = 512
 
 
 class ShockExpansionNotApplicable(ValueError):
@@ -318,34 +334,167 @@ class _ConeTable:
     mach_of: PchipInterpolator
 
 
-@lru_cache(maxsize=512)
-def _cone_table(mach: float) -> _ConeTable:
-    """Cone flows at Mach ``mach`` for a sweep of shock angles, up to detachment (cached).
-
-    Below the sweep's first cone (about 0.5 deg) the start behind so weak a shock is too near
-    the Taylor-Maccoll equation's singular line to integrate reliably; there the flow is
-    linearized slender-cone theory's, C_p = d^2 (2 ln(2 / (beta d)) - 1) (slender-body theory
-    of a cone, H. Ashley and M. Landahl, "Aerodynamics of Wings and Bodies", 1965, ch. 6;
-    within 3 % of the exact C_p at 0.5 to 1 deg, unit tests), with the surface Mach number
-    isentropic from the free stream.
-    """
+def _sweep_shocks(mach: float) -> np.ndarray:
+    """Shock angles [rad] of :func:`_cone_table`'s sweep at Mach ``mach`` (> 1), increasing."""
     mu = math.asin(1.0 / mach)
     lo, hi = _SWEEP_RANGE
     span = 0.5 * math.pi - mu
     u = np.linspace(lo ** (1.0 / _SWEEP_POWER), hi ** (1.0 / _SWEEP_POWER), _SWEEP_POINTS)
     slender = np.geomspace(lo, u[1] ** _SWEEP_POWER, _SLENDER_POINTS + 1)[1:-1]
     excess = span * np.concatenate(([lo], slender, u[1:] ** _SWEEP_POWER))
+    return mu + excess
+
+
+def _tm_frame(v1, theta):
+    """theta, the free stream's V_r and -V_theta there, and cot theta (for :func:`_tm_slopes`)."""
+    c = np.cos(theta)
+    s = np.sin(theta)
+    return theta, v1 * c, v1 * s, c / s
+
+
+def _tm_slopes(frame, er, et):
+    """Taylor-Maccoll right-hand side about the free stream, d/d sigma, sigma = -ln(theta).
+
+    With V = V_inf (cos theta, -sin theta) + (er, et) (the free stream in V/V_max solves
+    NACA Report 1135 eq. 177 exactly), eq. 177 becomes d er/d theta = et,
+    d et/d theta = (V_theta^2 er - b (2 er + et cot theta)) / D, b = (gamma-1)/2 (1 - V^2),
+    D = b - V_theta^2. ``frame`` is :func:`_tm_frame` at theta. Returns d er/d sigma,
+    d et/d sigma, D and V_theta.
+    """
+    theta, free_r, free_t, cot = frame
+    vr = free_r + er
+    vt = et - free_t
+    vt2 = vt * vt
+    b = _G1 * (1.0 - vr * vr - vt2)
+    d = b - vt2
+    return -theta * et, theta * (b * (2.0 * er + et * cot) - vt2 * er) / d, d, vt
+
+
+def _tm_step(v1, theta, h, er, et, k1r, k1t):
+    """One classical RK4 step of :func:`_tm_slopes` from ``theta`` over ``h`` in sigma.
+
+    Returns the frame at the step's end and er, et there.
+    """
+    half = _tm_frame(v1, theta * np.exp(-0.5 * h))
+    end = _tm_frame(v1, theta * np.exp(-h))
+    hh = 0.5 * h
+    k2r, k2t, _, _ = _tm_slopes(half, er + hh * k1r, et + hh * k1t)
+    k3r, k3t, _, _ = _tm_slopes(half, er + hh * k2r, et + hh * k2t)
+    k4r, k4t, _, _ = _tm_slopes(end, er + h * k3r, et + h * k3t)
+    h6 = h / 6.0
+    return (end, er + h6 * (k1r + 2.0 * (k2r + k3r) + k4r),
+            et + h6 * (k1t + 2.0 * (k2t + k3t) + k4t))
+
+
+def _taylor_maccoll_sweep(mach, shock) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cone half-angle [rad], surface Mach number and p_c / p_inf behind many conical shocks.
+
+    The flow of :func:`_cone_behind_shock` for every pair of ``mach`` and ``shock``
+    (broadcast, flattened), all integrated at once: the Taylor-Maccoll equation (NACA
+    Report 1135 eq. 177) started behind the oblique shock (eqs. 138, 148-153), written for
+    the departure (er, et) from the free stream (which solves it exactly, so the steps'
+    error scales with the departure: a slender cone's flow is a small one) in
+    sigma = ln(theta_s / theta), by classical fourth-order Runge-Kutta over flattened
+    arrays, on the steps of :data:`_TM_GROWTH` (each trajectory its own: fine behind a weak
+    shock, whose start lies near the equation's singular line D = 0, the Mach cone; uniform
+    in ln(theta) near the axis). A trajectory stops in the step where V_theta turns >= 0;
+    the crossing is then found by Newton's method on RK4 steps over part of that step from
+    its start (the cone, V_theta = 0, and V_r there, which is stationary in theta at the
+    cone). At every sweep point of :func:`_cone_table` from Mach 1.05 to 20, within 3.1e-8
+    rad of the cone angle and 2.4e-8 and 3.8e-8 of the surface Mach number and pressure
+    of a converged solution (the median of DOP853 at rtol 1e-12 and 2e-14, LSODA at 1e-14
+    and Radau at 1e-13); :func:`_cone_behind_shock` (rtol 1e-9) is within 1e-8 of it from
+    theta_s - mu = 2e-3 (pi/2 - mu) on, but misses it by up to 2.4e-5 rad and 8e-5 in
+    the pressure on the weaker shocks, whose solutions are so sensitive to their start
+    near the singular line that the adaptive steps' error is amplified up to 1e4 times.
+
+    A trajectory that leaves the physical states (D <= 0, NaN) or reaches theta =
+    :data:`_TM_FLOOR` without meeting a cone, or the shock relations themselves, give NaN:
+    where :func:`_cone_behind_shock` raises.
+    """
+    mach, shock = (a.ravel() for a in np.broadcast_arrays(np.asarray(mach, dtype=float),
+                                                          np.asarray(shock, dtype=float)))
+    n = shock.size
+    angle = np.full(n, np.nan)
+    speed_r = np.full(n, np.nan)
+    with np.errstate(all="ignore"):
+        normal = mach * np.sin(shock)
+        n2 = normal * normal
+        normal_after = np.sqrt((1.0 + _G1 * n2) / (_G * n2 - _G1))
+        deflection = np.arctan(2.0 / np.tan(shock) * (n2 - 1.0)
+                               / (mach * mach * (_G + np.cos(2.0 * shock)) + 2.0))
+        turned = shock - deflection
+        mach_after = normal_after / np.sin(turned)
+        speed = (2.0 / ((_G - 1.0) * mach_after**2) + 1.0) ** -0.5
+        v1 = (2.0 / ((_G - 1.0) * mach * mach) + 1.0) ** -0.5  # free stream, V/V_max
+        er = speed * np.cos(turned) - v1 * np.cos(shock)
+        et = v1 * np.sin(shock) - speed * np.sin(turned)
+        th = shock.copy()
+        k1r, k1t, d0, vt = _tm_slopes(_tm_frame(v1, th), er, et)
+        sigma0 = d0 / shock
+        sigma_end = np.log(shock / _TM_FLOOR)
+        ok = (np.isfinite(k1r) & np.isfinite(k1t) & (d0 > 0.0) & (vt < 0.0)
+              & (shock > 0.0) & (shock < 0.5 * math.pi))
+        idx = np.nonzero(ok)[0]
+        v1, th, er, et, k1r, k1t, vt, sigma0, sigma_end = (
+            a[idx] for a in (v1, th, er, et, k1r, k1t, vt, sigma0, sigma_end))
+        sigma = np.zeros(idx.size)
+        crossed = []  # per step: (indices, theta, h, er, et, k1r, k1t, V_theta before/after)
+        for _ in range(_TM_MAX_STEPS):
+            if not idx.size:
+                break
+            h = np.minimum(np.minimum(_TM_GROWTH * (sigma + sigma0), _TM_MAX_STEP),
+                           _TM_MAX_DTHETA / th)
+            end, er1, et1 = _tm_step(v1, th, h, er, et, k1r, k1t)
+            n1r, n1t, d1, vt1 = _tm_slopes(end, er1, et1)
+            th1 = end[0]
+            sigma1 = sigma + h
+            bad = ~((d1 > 0.0) & np.isfinite(n1r) & np.isfinite(n1t)) | (sigma1 > sigma_end)
+            cross = (vt1 >= 0.0) & ~bad
+            if cross.any():
+                i = np.nonzero(cross)[0]
+                crossed.append((idx[i], v1[i], th[i], h[i], er[i], et[i], k1r[i], k1t[i],
+                                vt[i], vt1[i]))
+            go = ~(cross | bad)
+            if go.all():
+                th, er, et, k1r, k1t, vt, sigma = th1, er1, et1, n1r, n1t, vt1, sigma1
+            else:
+                idx, v1, sigma0, sigma_end = idx[go], v1[go], sigma0[go], sigma_end[go]
+                th, er, et, k1r, k1t, vt, sigma = (
+                    a[go] for a in (th1, er1, et1, n1r, n1t, vt1, sigma1))
+        if crossed:
+            i, v1, th, h, er, et, k1r, k1t, before, after = (
+                np.concatenate(c) for c in zip(*crossed))
+            part = before / (before - after)  # V_theta linear in the step: first guess
+            for _ in range(_TM_LANDINGS):
+                end, erc, etc = _tm_step(v1, th, part * h, er, et, k1r, k1t)
+                _, dt, _, vtc = _tm_slopes(end, erc, etc)
+                rate = dt + end[1] * end[0]  # d V_theta / d sigma
+                part = np.clip(part - vtc / (rate * h), 0.0, 1.0)
+            end, erc, _ = _tm_step(v1, th, part * h, er, et, k1r, k1t)
+            angle[i] = end[0]
+            speed_r[i] = end[1] + erc
+        surface_mach = np.sqrt(speed_r * speed_r / (_G1 * (1.0 - speed_r * speed_r)))
+        pressure = (_normal_shock_total_pressure_ratio(normal) * _total_over_static(mach)
+                    / _total_over_static(surface_mach))
+    return angle, surface_mach, pressure
+
+
+def _build_cone_table(mach: float, shock: np.ndarray, angle: np.ndarray,
+                      surface_mach: np.ndarray, pressure: np.ndarray) -> _ConeTable | None:
+    """:func:`_cone_table` from its sweep's solutions (None if there is no attached cone)."""
     rows = []
-    for e in excess:
-        try:
-            angle, surface_mach, pressure = _cone_behind_shock(mach, mu + e)
-        except (ShockExpansionNotApplicable, ValueError, ZeroDivisionError):
+    for j in range(shock.size):
+        if not (np.isfinite(angle[j]) and np.isfinite(surface_mach[j])
+                and np.isfinite(pressure[j])):
+            break  # where _cone_behind_shock raises
+        if rows and angle[j] <= rows[-1][0]:  # past the largest cone: the strong branch follows
             break
-        if rows and angle <= rows[-1][0]:  # past the largest cone: the strong branch follows
-            break
-        rows.append((angle, mu + e, surface_mach, pressure))
+        rows.append((float(angle[j]), float(shock[j]), float(surface_mach[j]),
+                     float(pressure[j])))
     if not rows:
-        raise ShockExpansionNotApplicable(f"no attached cone flow at Mach {mach:g}")
+        return None
+    mu = math.asin(1.0 / mach)
     beta = math.sqrt(mach * mach - 1.0)
     total = float(_total_over_static(mach))
     first = rows[0][0]
@@ -358,12 +507,67 @@ def _cone_table(mach: float) -> _ConeTable:
     return _ConeTable(a, s, m, p, float(a[-1]), PchipInterpolator(a, p), PchipInterpolator(a, m))
 
 
+#: Cone tables by Mach number (:func:`cone_tables`); None where no cone flow is attached.
+_CONE_TABLES: dict[float, _ConeTable | None] = {}
+
+
+def cone_tables(machs) -> tuple[_ConeTable | None, ...]:
+    """The cone tables (:func:`_cone_table`) of the Mach numbers ``machs``, cached.
+
+    Those not cached yet are computed together, all their sweeps' shock angles in one
+    vectorized integration (:func:`_taylor_maccoll_sweep`): call it first with every Mach
+    number a computation needs. None for a Mach number without an attached cone flow
+    (M <= 1, or so near 1 that even the sweep's weakest shock fails).
+    """
+    keys = [float(m) for m in np.asarray(machs, dtype=float).ravel()]
+    new = {k: None for k in keys if k not in _CONE_TABLES}
+    valid = [k for k in new if k > 1.0]
+    if valid:
+        shocks = [_sweep_shocks(k) for k in valid]
+        sizes = [s.size for s in shocks]
+        solved = _taylor_maccoll_sweep(np.repeat(valid, sizes), np.concatenate(shocks))
+        bounds = np.cumsum([0] + sizes)
+        for k, s, a, b in zip(valid, shocks, bounds[:-1], bounds[1:]):
+            new[k] = _build_cone_table(k, s, *(col[a:b] for col in solved))
+    out = tuple(new[k] if k in new else _CONE_TABLES[k] for k in keys)
+    _CONE_TABLES.update(new)
+    for old in list(_CONE_TABLES)[:max(len(_CONE_TABLES) - _CONE_CACHE_SIZE, 0)]:
+        del _CONE_TABLES[old]
+    return out
+
+
+def _cone_table(mach: float) -> _ConeTable:
+    """Cone flows at Mach ``mach`` for a sweep of shock angles, up to detachment (cached).
+
+    The Taylor-Maccoll solutions behind :data:`_SWEEP_POINTS` (+ :data:`_SLENDER_POINTS`)
+    shock angles from the Mach angle toward 90 deg, integrated together by
+    :func:`_taylor_maccoll_sweep` (classical RK4 on NACA Report 1135 eq. 177; within 4e-8
+    rad of the cone angle and 4e-8 of the surface Mach number and pressure), up to
+    the largest cone the sweep reaches (the attached, weak branch; the sweep stops where
+    the cone angle first falls, or a solution fails). :func:`cone_tables` computes many
+    Mach numbers' at once.
+
+    Below the sweep's first cone (about 0.5 deg) the start behind so weak a shock is too near
+    the Taylor-Maccoll equation's singular line to integrate reliably; there the flow is
+    linearized slender-cone theory's, C_p = d^2 (2 ln(2 / (beta d)) - 1) (slender-body theory
+    of a cone, H. Ashley and M. Landahl, "Aerodynamics of Wings and Bodies", 1965, ch. 6;
+    within 3 % of the exact C_p at 0.5 to 1 deg, unit tests), with the surface Mach number
+    isentropic from the free stream.
+    """
+    table = _CONE_TABLES.get(mach)
+    if table is None:
+        table = cone_tables((mach,))[0]
+        if table is None:
+            raise ShockExpansionNotApplicable(f"no attached cone flow at Mach {mach:g}")
+    return table
+
+
 def cone_pressure_ratio(mach: float, half_angle: float) -> float:
     """p_c / p_inf on a cone of ``half_angle`` [rad] at ``mach`` (Taylor-Maccoll, tabulated).
 
-    Interpolated (monotone cubic in the half-angle) in a sweep of exact solutions per
-    Mach number (:func:`_cone_table`, cached); agrees with :func:`cone_flow_taylor_maccoll`
-    to 2e-4 up to 30 deg.
+    Interpolated (monotone cubic in the half-angle) in a sweep of Taylor-Maccoll solutions
+    per Mach number (:func:`_cone_table`, cached; :func:`cone_tables` for many Mach numbers
+    at once); agrees with :func:`cone_flow_taylor_maccoll` to 2e-4 up to 30 deg.
     """
     table = _cone_table(float(mach))
     if half_angle > table.max_angle:

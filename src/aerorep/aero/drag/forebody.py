@@ -50,6 +50,7 @@ import numpy as np
 from aerorep.aero.body_shock_expansion import (
     ShockExpansionNotApplicable,
     cone_pressure_ratio,
+    cone_tables,
 )
 from aerorep.constants import GAMMA_AIR
 from aerorep.errors import InputError
@@ -110,6 +111,7 @@ def cone_wave_drag_bonney(mach, half_angle) -> np.ndarray:
 @functools.lru_cache(maxsize=1)
 def _cone_table() -> np.ndarray:
     """C_p(M, theta) on CONE_TABLE_MACH x CONE_TABLE_DEG, detached cones bridged (cached)."""
+    cone_tables(CONE_TABLE_MACH)  # every Mach number's Taylor-Maccoll sweep in one integration
     table = np.empty((CONE_TABLE_MACH.size, CONE_TABLE_DEG.size))
     for i, m in enumerate(CONE_TABLE_MACH):
         q = 0.5 * _G * m * m
