@@ -44,11 +44,10 @@ def one_run(vehicle_file: Path, out: Path, jobs: int | None) -> list[tuple[str, 
 
     stage("import aerorep")
     import aerorep
+    from aerorep import build
     from aerorep.build import build_report
 
-    import aerorep.build as build
-
-    # The build's own messages end at "rendering PDF"; mark the two steps after it too.
+    # The build has no messages of its own for these two steps: mark them too.
     def marked(name, step):
         def wrapper(*args, **kwargs):
             stage(name)

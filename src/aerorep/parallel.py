@@ -72,7 +72,7 @@ class _Done:
         self._value = self._error = None
         try:
             self._value = fn(*args, **kwargs)
-        except Exception as exc:  # raised again, unchanged, by result()
+        except Exception as exc:  # noqa: BLE001 - raised again, unchanged, by result()
             self._error = exc
 
     def result(self) -> Any:
@@ -93,15 +93,15 @@ class _Forked:
             try:
                 try:
                     payload = pickle.dumps(("value", fn(*args, **kwargs)), protocol=5)
-                except Exception as exc:
+                except Exception as exc:  # noqa: BLE001 - a worker hands back whatever it raised
                     try:
                         payload = pickle.dumps(("error", exc), protocol=5)
                         pickle.loads(payload)  # an exception that cannot come back whole
-                    except Exception:
+                    except Exception:  # noqa: BLE001 - a worker hands back whatever it raised
                         payload = pickle.dumps(("trace", traceback.format_exc()), protocol=5)
                 with os.fdopen(write_end, "wb") as pipe:
                     pipe.write(payload)
-            except BaseException:
+            except BaseException:  # noqa: BLE001 - interrupted: exit without a result
                 status = 1
             finally:
                 os._exit(status)
@@ -154,7 +154,7 @@ class _Waiting:
     def send(self, data: Any) -> None:
         try:
             self._prepared.result()
-        except Exception as exc:
+        except Exception as exc:  # noqa: BLE001 - the preparation's error, for result()
             self._done = _Done(_raise, (exc,), {})
             return
         self._done = _Done(self._fn, (data,), {})

@@ -189,8 +189,9 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
     ``vehicle`` with the stability along it."""
     from aerorep import parallel
 
-    # the drag-loss studies need only the vehicle: in a second process when allowed
-    studies = parallel.in_background(drag_loss_studies, vehicle, optimum=fly)
+    # the drag-loss studies need only the vehicle: in other processes when allowed
+    study = parallel.in_background(drag_loss_study_of, vehicle)
+    optimum = parallel.in_background(optimum_thrust_programme_of, vehicle) if fly else None
     motor = vehicle.motor
     liftoff = mass_properties(vehicle, np.array([0.0]))
     burnout = mass_properties(vehicle, np.array([motor.burn_time]))
@@ -207,9 +208,8 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
     cgs = (float(liftoff.cg[0]), float(burnout.cg[0]))
     drag = compute_drag(vehicle, top)
     flown = fly_vehicle(vehicle, table) if fly else {}
-    drag_loss, optimum = studies.result()
     return Results(
-        optimum_thrust=optimum,
+        optimum_thrust=optimum.result() if optimum is not None else None,
         vehicle=vehicle,
         mass_history=mass_properties(vehicle, mass_time_grid(vehicle)),
         liftoff=liftoff,
@@ -219,30 +219,32 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
         static_margin_design=tuple(float(static_margin(x_np[i_design], cg, d)) for cg in cgs),
         static_margin_min=tuple(float(np.min(static_margin(x_np, cg, d))) for cg in cgs),
         drag=drag,
-        drag_loss=drag_loss,
+        drag_loss=study.result(),
         **flown,
     )
 
 
-def drag_loss_studies(vehicle: Vehicle, *, optimum: bool = True):
-    """The drag-loss study of ``vehicle`` (the K-psi0 grid around its own point, Fig. 14.8)
-    and, with ``optimum``, its optimum thrust programme: ``(study, programme or None)``."""
+def drag_loss_study_of(vehicle: Vehicle):
+    """The drag-loss study of ``vehicle``: Fig. 14.8 on a K-psi0 grid that brackets the
+    vehicle's own point."""
     from aerorep.studies.drag_loss import vehicle_drag_figures, vehicle_drag_loss_study
 
-    own = vehicle_drag_figures(vehicle)  # the map's grid brackets the vehicle's own point
-    study = vehicle_drag_loss_study(
+    own = vehicle_drag_figures(vehicle)
+    return vehicle_drag_loss_study(
         vehicle, zero_lift_drag_function(vehicle),
         psi0=np.linspace(1.5, max(10.0, 1.25 * own.psi0), 40),
         K_m2_per_MN=np.linspace(0.0, max(30.0, 1.25 * own.K_m2_per_MN), 8))
-    return study, (optimum_thrust_programme_of(vehicle, own) if optimum else None)
 
 
-def optimum_thrust_programme_of(vehicle: Vehicle, own):
+def optimum_thrust_programme_of(vehicle: Vehicle):
     """The Goddard optimum thrust programme at the vehicle's own K, I_sp and mass ratio
     (thrust bounded by 1.5 times its peak thrust-to-weight, at least 10), or None when the
     solver does not converge (the report says so)."""
     from aerorep.errors import AerorepError
+    from aerorep.studies.drag_loss import vehicle_drag_figures
     from aerorep.studies.goddard import optimum_thrust_programme
+
+    own = vehicle_drag_figures(vehicle)
 
     try:
         return optimum_thrust_programme(
