@@ -20,6 +20,7 @@ import os
 import pickle
 import signal
 import sys
+import threading
 import traceback
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -27,11 +28,14 @@ from typing import Any
 from aerorep.errors import AerorepError
 
 _jobs = 1  # worker processes allowed now; set by :func:`lanes`
+_inside = False  # inside a :func:`lanes` block
 
 
 def available_jobs() -> int:
     """Processes a build may use: ``AEROREP_JOBS`` when set, else the usable cores, at most
-    2 (a build has about two lanes of independent work); 1 where ``fork`` is unsafe."""
+    2 (a build has about two lanes of independent work); 1 where ``fork`` is unsafe: on
+    Windows and macOS, and in a process running other Python threads (a notebook kernel, a
+    web server), whose locks a forked child could inherit held."""
     if not hasattr(os, "fork") or sys.platform == "darwin":
         return 1
     text = os.environ.get("AEROREP_JOBS", "").strip()
@@ -40,6 +44,8 @@ def available_jobs() -> int:
             raise AerorepError(f"AEROREP_JOBS must be a whole number of processes (1 or more), "
                                f"got {text[:40]!r}")
         return int(text)
+    if threading.active_count() > 1:
+        return 1
     try:
         cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
@@ -49,15 +55,19 @@ def available_jobs() -> int:
 
 @contextlib.contextmanager
 def lanes(jobs: int | None = None) -> Iterator[int]:
-    """Allow :func:`in_background` to fork while inside (``jobs`` processes in all, the
-    caller's included; default :func:`available_jobs`). Yields the number allowed."""
-    global _jobs
-    previous = _jobs
-    _jobs = max(1, available_jobs() if jobs is None else int(jobs))
+    """Allow :func:`in_background` to fork while inside when ``jobs`` > 1 (default: as an
+    enclosing ``lanes`` says, else :func:`available_jobs`). Yields the number allowed."""
+    global _jobs, _inside
+    previous = _jobs, _inside
+    if jobs is not None:
+        _jobs = max(1, int(jobs))
+    elif not _inside:
+        _jobs = available_jobs()
+    _inside = True
     try:
         yield _jobs
     finally:
-        _jobs = previous
+        _jobs, _inside = previous
 
 
 def parallel() -> bool:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 import time
 
 import pytest
@@ -128,3 +129,23 @@ def test_aerorep_jobs_is_read_and_checked(monkeypatch):
     monkeypatch.setenv("AEROREP_JOBS", "two")
     with pytest.raises(AerorepError, match="AEROREP_JOBS must be a whole number"):
         parallel.available_jobs()
+
+
+@needs_fork
+def test_no_fork_by_default_while_other_threads_run(monkeypatch):
+    monkeypatch.delenv("AEROREP_JOBS", raising=False)
+    stop = threading.Event()
+    thread = threading.Thread(target=stop.wait)
+    thread.start()
+    try:
+        assert parallel.available_jobs() == 1
+    finally:
+        stop.set()
+        thread.join()
+
+
+def test_an_inner_default_keeps_the_outer_choice():
+    with parallel.lanes(1), parallel.lanes() as jobs:  # build_report(jobs=None) in -j 1
+        assert jobs == 1 and not parallel.parallel()
+    with parallel.lanes(2), parallel.lanes(1):
+        assert not parallel.parallel()
