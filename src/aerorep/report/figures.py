@@ -18,6 +18,7 @@ from matplotlib.figure import (
     Figure,  # a Figure without pyplot: no backend is chosen or changed
 )
 from matplotlib.patches import Circle, Wedge
+from matplotlib.ticker import Formatter
 
 STYLE = {
     "svg.fonttype": "none",  # text stays text: smaller, searchable, same fonts as the page
@@ -47,6 +48,36 @@ def _thin(x, *ys, n: int = MAX_LINE_POINTS):
         return (x,) + tuple(np.asarray(y) for y in ys)
     index = np.unique(np.r_[np.arange(0, x.size, int(math.ceil(x.size / n))), x.size - 1])
     return (x[index],) + tuple(np.asarray(y)[index] for y in ys)
+
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+class _PowerOfTen(Formatter):
+    """Log-axis tick labels as plain text, 10³ or 0.5: matplotlib's default writes them in
+    mathtext, whose first use in a process costs about 0.3 s. Minor ticks are labelled
+    (as %g) only when the axis spans less than a decade, as the default does."""
+
+    def __init__(self, minor: bool = False) -> None:
+        self.minor = minor
+
+    def __call__(self, x, pos=None) -> str:
+        if not x > 0:
+            return ""
+        exponent = math.log10(x)
+        if self.minor:
+            lo, hi = sorted(self.axis.get_view_interval())
+            spans_decade = lo > 0 and math.log10(hi / lo) >= 1.0
+            return "" if spans_decade else f"{x:.3g}"
+        if abs(exponent - round(exponent)) < 1e-9:
+            return "10" + str(int(round(exponent))).translate(_SUPERSCRIPT)
+        return f"{x:.3g}"
+
+
+def log_axis(axis) -> None:
+    """Give a log-scale axis (``ax.xaxis``/``ax.yaxis``) :class:`_PowerOfTen` labels."""
+    axis.set_major_formatter(_PowerOfTen())
+    axis.set_minor_formatter(_PowerOfTen(minor=True))
 
 
 def _figure(height: float, width: float = PAGE_WIDTH_IN) -> Figure:
@@ -258,6 +289,7 @@ def atmosphere_profile(altitude_km, temperature, pressure, density, speed_of_sou
     axes[1].set_xlabel("speed of sound [m/s]")
     axes[2].semilogx(pressure, altitude_km, color=BODY_COLOUR, label="pressure [Pa]")
     axes[2].semilogx(density, altitude_km, color="#b5523b", label="density [kg/m³]")
+    log_axis(axes[2].xaxis)
     axes[2].set_xlabel("pressure, density")
     axes[2].legend(fontsize=7, loc="upper right")
     return fig

@@ -285,6 +285,8 @@ def dynamic_section(results: Results) -> list:
         for ax in bode.axes:
             ax.set_xscale("log")
             ax.set_yscale("log")
+            figures.log_axis(ax.xaxis)
+            figures.log_axis(ax.yaxis)
         items.append(FigureData("bode", "Frequency response of the linear short-period model "
                                 "at max q (python-control): angle of attack per unit sinusoidal "
                                 "vertical gust (left) and per unit pitching moment (right); the "
