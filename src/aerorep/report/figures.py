@@ -70,7 +70,7 @@ class _PowerOfTen(Formatter):
             spans_decade = lo > 0 and math.log10(hi / lo) >= 1.0
             return "" if spans_decade else f"{x:.3g}"
         if abs(exponent - round(exponent)) < 1e-9:
-            return "10" + str(int(round(exponent))).translate(_SUPERSCRIPT)
+            return "10" + str(round(exponent)).translate(_SUPERSCRIPT)
         return f"{x:.3g}"
 
 
