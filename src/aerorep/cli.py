@@ -9,7 +9,9 @@ validate``, a validation case outside its tolerance.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import signal
 import sys
 import time
 from pathlib import Path
@@ -69,7 +71,8 @@ def _cmd_build(args) -> int:
 
 
 def _positive_int(text: str) -> int:
-    if not text.strip().isdigit() or int(text) < 1:
+    text = text.strip()
+    if not (text.isascii() and text.isdigit()) or int(text) < 1:
         raise argparse.ArgumentTypeError(f"expected a whole number of processes, 1 or more, "
                                          f"got {text[:40]!r}")
     return int(text)
@@ -389,8 +392,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-pdf", action="store_true", help="write the HTML and JSON only")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress messages on stderr")
     p.add_argument("-j", "--jobs", type=_positive_int, default=None, metavar="N",
-                   help="processes to use (default: 2 where there are 2 cores, or "
-                        "AEROREP_JOBS); 1 computes everything in one process")
+                   help="1 computes everything in one process; 2 or more lets the build "
+                        "run its independent steps in forked workers (default: 2 where "
+                        "there are 2 cores and forking is safe, or AEROREP_JOBS)")
     p.set_defaults(func=_cmd_build)
 
     p = sub.add_parser("check", parents=[common],
@@ -490,6 +494,14 @@ def _check_source_date_epoch() -> str | None:
     return None
 
 
+class _Terminated(BaseException):
+    """SIGTERM, raised where the program is, so that cleanups run."""
+
+
+def _terminated(signum, frame):
+    raise _Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
     from aerorep.errors import AerorepError
 
@@ -499,6 +511,10 @@ def main(argv: list[str] | None = None) -> int:
     if problem:  # checked before numpy is imported: numpy's f2py reads it too, and crashes
         print(f"aerorep: error: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    # SIGTERM (a CI timeout, kill) unwinds like Ctrl-C: the workers are stopped and the
+    # half-written temporary report folder is removed
+    with contextlib.suppress(ValueError):  # not the main thread: leave the handler alone
+        signal.signal(signal.SIGTERM, _terminated)
     try:
         return args.func(args)
     except AerorepError as exc:
@@ -507,6 +523,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("aerorep: interrupted", file=sys.stderr)
         return 130
+    except _Terminated:
+        print("aerorep: terminated", file=sys.stderr)
+        return 143
     except Exception as exc:  # a bug: say so plainly, traceback only on request
         if args.debug:
             raise

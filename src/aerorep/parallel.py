@@ -8,9 +8,15 @@ the child sends its result back pickled through a pipe. Forking (not spawning) m
 child starts with the parent's memory: nothing but the result is pickled, and the imports
 are not repeated.
 
-Outside :func:`lanes`, on platforms without a safe ``fork`` (Windows, macOS) and with
-``AEROREP_JOBS=1``, every step runs in the calling process when it is submitted: the
-results are the same either way (the tests build both ways).
+Outside :func:`lanes`, on platforms without a safe ``fork`` (Windows, macOS), with other
+Python threads running and with ``AEROREP_JOBS=1``, every step runs in the calling
+process when its result is asked for, in the order of the one-process build: the results
+are the same either way (the tests build both ways).
+
+A worker that fails with an aerorep error (bad input) raises that error in the parent; any
+other failure, or a worker that dies, is a :class:`WorkerError` (an internal error, exit
+code 1) carrying the worker's traceback as a note. When the ``lanes`` block is left by an
+exception, the workers still running are stopped.
 """
 
 from __future__ import annotations
@@ -27,45 +33,61 @@ from typing import Any
 
 from aerorep.errors import AerorepError
 
-_jobs = 1  # worker processes allowed now; set by :func:`lanes`
+_jobs = 1  # 1: everything in this process; more: steps may fork (set by :func:`lanes`)
 _inside = False  # inside a :func:`lanes` block
+_running: list[_Forked] = []  # workers not yet reaped, in the order they were started
+
+
+class WorkerError(RuntimeError):
+    """A worker process failed other than by an aerorep error, or died: an internal error."""
+
+
+def fork_is_safe() -> bool:
+    """True where a build may fork: POSIX but not macOS, and no other Python thread running
+    (a notebook kernel, a web server), whose locks a forked child could inherit held."""
+    return (hasattr(os, "fork") and sys.platform != "darwin"
+            and threading.active_count() == 1)
 
 
 def available_jobs() -> int:
-    """Processes a build may use: ``AEROREP_JOBS`` when set, else the usable cores, at most
-    2 (a build has about two lanes of independent work); 1 where ``fork`` is unsafe: on
-    Windows and macOS, and in a process running other Python threads (a notebook kernel, a
-    web server), whose locks a forked child could inherit held."""
-    if not hasattr(os, "fork") or sys.platform == "darwin":
-        return 1
+    """Processes a build may use: ``AEROREP_JOBS`` when set, else 2 with two or more usable
+    cores (a build has about two lanes of independent work); 1 where forking is not safe
+    (:func:`fork_is_safe`)."""
     text = os.environ.get("AEROREP_JOBS", "").strip()
     if text:
-        if not text.isdigit() or int(text) < 1:
+        if not (text.isascii() and text.isdigit()) or int(text) < 1:
             raise AerorepError(f"AEROREP_JOBS must be a whole number of processes (1 or more), "
                                f"got {text[:40]!r}")
-        return int(text)
-    if threading.active_count() > 1:
-        return 1
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):
-        cores = os.cpu_count() or 1
-    return max(1, min(2, cores))
+        jobs = int(text)
+    else:
+        try:
+            jobs = min(2, len(os.sched_getaffinity(0)))
+        except (AttributeError, OSError):
+            jobs = min(2, os.cpu_count() or 1)
+    return jobs if fork_is_safe() else 1
 
 
 @contextlib.contextmanager
 def lanes(jobs: int | None = None) -> Iterator[int]:
-    """Allow :func:`in_background` to fork while inside when ``jobs`` > 1 (default: as an
-    enclosing ``lanes`` says, else :func:`available_jobs`). Yields the number allowed."""
+    """Let :func:`in_background` fork while inside, when ``jobs`` > 1 and forking is safe
+    (default: as an enclosing ``lanes`` says, else :func:`available_jobs`). ``jobs`` is a
+    switch, not a count: a build has at most four workers at once (WeasyPrint, the two
+    drag-loss studies, the dispersed flights), most of them short. Yields the jobs allowed.
+    Leaving the block by an exception stops the workers it started that still run."""
     global _jobs, _inside
     previous = _jobs, _inside
     if jobs is not None:
-        _jobs = max(1, int(jobs))
+        _jobs = max(1, int(jobs)) if fork_is_safe() else 1
     elif not _inside:
         _jobs = available_jobs()
     _inside = True
+    started = len(_running)
     try:
         yield _jobs
+    except BaseException:
+        for worker in list(_running[started:]):
+            worker.stop()
+        raise
     finally:
         _jobs, _inside = previous
 
@@ -75,127 +97,199 @@ def parallel() -> bool:
     return _jobs > 1
 
 
-class _Done:
-    """A step run in this process: its value, or the exception it raised."""
+def _name(fn: Callable) -> str:
+    return getattr(fn, "__qualname__", None) or getattr(fn, "__name__", None) or repr(fn)
+
+
+class _Here:
+    """A step run in this process when its result is first asked for."""
 
     def __init__(self, fn: Callable[..., Any], args: tuple, kwargs: dict) -> None:
+        self._call: tuple | None = (fn, args, kwargs)
         self._value = self._error = None
-        try:
-            self._value = fn(*args, **kwargs)
-        except Exception as exc:  # noqa: BLE001 - raised again, unchanged, by result()
-            self._error = exc
 
     def result(self) -> Any:
+        if self._call is not None:
+            fn, args, kwargs = self._call
+            self._call = None
+            try:
+                self._value = fn(*args, **kwargs)
+            except Exception as exc:  # noqa: BLE001 - raised again, unchanged, below
+                self._error = exc
         if self._error is not None:
             raise self._error
         return self._value
 
 
+def _child_main(fn: Callable[..., Any], args: tuple, kwargs: dict, write_end: int) -> None:
+    """In the forked child: compute, send the outcome, leave without the parent's exit."""
+    status = 0
+    try:
+        try:
+            payload = pickle.dumps(("value", fn(*args, **kwargs)), protocol=5)
+        except AerorepError as exc:  # bad input, found in the worker: the user's error
+            try:
+                payload = pickle.dumps(("error", exc), protocol=5)
+                pickle.loads(payload)
+            except Exception:  # noqa: BLE001 - an error that cannot come back whole
+                payload = pickle.dumps(("trace", traceback.format_exc()), protocol=5)
+        except Exception:  # noqa: BLE001 - a bug: its traceback goes back
+            payload = pickle.dumps(("trace", traceback.format_exc()), protocol=5)
+        with os.fdopen(write_end, "wb") as pipe:
+            pipe.write(payload)
+    except BaseException:  # noqa: BLE001 - interrupted (Ctrl-C, SIGTERM): no result
+        status = 1
+    finally:
+        os._exit(status)
+
+
 class _Forked:
     """A step running in a forked child; :meth:`result` waits for it."""
 
-    def __init__(self, fn: Callable[..., Any], args: tuple, kwargs: dict) -> None:
-        read_end, write_end = os.pipe()
-        pid = os.fork()
-        if pid == 0:  # the child: compute, send, and leave without running the parent's exit
-            os.close(read_end)
-            status = 0
-            try:
-                try:
-                    payload = pickle.dumps(("value", fn(*args, **kwargs)), protocol=5)
-                except Exception as exc:  # noqa: BLE001 - a worker hands back whatever it raised
-                    try:
-                        payload = pickle.dumps(("error", exc), protocol=5)
-                        pickle.loads(payload)  # an exception that cannot come back whole
-                    except Exception:  # noqa: BLE001 - a worker hands back whatever it raised
-                        payload = pickle.dumps(("trace", traceback.format_exc()), protocol=5)
-                with os.fdopen(write_end, "wb") as pipe:
-                    pipe.write(payload)
-            except BaseException:  # noqa: BLE001 - interrupted: exit without a result
-                status = 1
-            finally:
-                os._exit(status)
-        os.close(write_end)
-        self.pid, self._read_end, self._name = pid, read_end, getattr(fn, "__name__", "step")
-        self._outcome: tuple | None = None
+    def __init__(self, fn: Callable[..., Any], args: tuple, kwargs: dict,
+                 keep_in_child: tuple[int, ...] = ()) -> None:
+        self.name = _name(fn)
+        self._owner = os.getpid()
+        self.pid: int | None = None
         self.status: int | None = None  # the child's wait status, once reaped
+        self._read_end: int | None = None
+        self._outcome: tuple | None = None
+        read_end, write_end = os.pipe()
+        try:
+            pid = os.fork()
+        except BaseException:
+            os.close(read_end)
+            os.close(write_end)
+            raise
+        if pid == 0:
+            # the child holds no parent-side end of the other workers' pipes: a worker the
+            # parent gives up on then gets EPIPE, not a pipe held open by its siblings
+            for worker in _running:
+                if worker._read_end is not None and worker._read_end not in keep_in_child:
+                    with contextlib.suppress(OSError):
+                        os.close(worker._read_end)
+            for fd in _parent_fds:
+                if fd not in keep_in_child:
+                    with contextlib.suppress(OSError):
+                        os.close(fd)
+            _running.clear()  # the parent's workers are not this child's to stop or reap
+            _parent_fds.clear()
+            os.close(read_end)
+            _child_main(fn, args, kwargs, write_end)
+        os.close(write_end)
+        self.pid, self._read_end = pid, read_end
+        _running.append(self)
+
+    def _reap(self) -> bytes:
+        """Read the whole result (before waiting: the child may fill the pipe), close the
+        pipe and reap the child; returns the bytes read."""
+        payload = b""
+        try:
+            with os.fdopen(self._read_end, "rb") as pipe:
+                self._read_end = None
+                payload = pipe.read()
+        except BaseException:  # interrupted while waiting: stop the child, then reap it
+            with contextlib.suppress(OSError):
+                os.kill(self.pid, signal.SIGKILL)  # it may ignore SIGTERM
+            raise
+        finally:
+            self._read_end = None
+            _, self.status = os.waitpid(self.pid, 0)
+            if self in _running:
+                _running.remove(self)
+        return payload
 
     def result(self) -> Any:
         if self._outcome is None:
-            with os.fdopen(self._read_end, "rb") as pipe:
-                payload = pipe.read()  # read all before waiting: the child may fill the pipe
-            _, status = os.waitpid(self.pid, 0)
-            self.status = status
-            if not payload:
-                raise AerorepError(f"internal error: the worker process of {self._name} ended "
-                                   f"without a result (exit status {status})")
-            self._outcome = pickle.loads(payload)
+            try:
+                payload = self._reap()
+            except BaseException:
+                self._outcome = ("died", None)
+                raise
+            try:
+                self._outcome = pickle.loads(payload) if payload else ("died", None)
+            except Exception:  # noqa: BLE001 - a truncated result: the worker died writing it
+                self._outcome = ("died", None)
         kind, value = self._outcome
         if kind == "value":
             return value
         if kind == "error":
             raise value
-        raise AerorepError(f"internal error in the worker process of {self._name}:\n{value}")
+        if kind == "trace":
+            last = value.strip().splitlines()[-1] if value.strip() else "no traceback"
+            error = WorkerError(f"in the worker process of {self.name}: {last}")
+            error.add_note(f"the worker's traceback:\n{value}")
+            raise error
+        code = os.waitstatus_to_exitcode(self.status) if self.status is not None else None
+        how = (f"killed by signal {-code}" if code is not None and code < 0
+               else f"exit code {code}")
+        raise WorkerError(f"the worker process of {self.name} ended without a result ({how})")
+
+    def stop(self) -> None:
+        """Stop the child if it still runs, and reap it (only in the process that forked
+        it: a sibling worker that inherited this object leaves it alone)."""
+        if self._outcome is None and self.pid is not None and os.getpid() == self._owner:
+            with contextlib.suppress(OSError):
+                os.kill(self.pid, signal.SIGKILL)  # it may ignore SIGTERM
+            with contextlib.suppress(Exception):
+                self.result()
 
     def __del__(self) -> None:  # never leave a zombie behind, even if result() was not asked
-        if self._outcome is None:
-            with contextlib.suppress(OSError):
-                os.close(self._read_end)
-            with contextlib.suppress(OSError, ChildProcessError):
-                os.waitpid(self.pid, 0)
+        self.stop()
+
+
+_parent_fds: set[int] = set()  # the parent's write ends of the waiting steps' data pipes
 
 
 def in_background(fn: Callable[..., Any], *args, **kwargs):
     """Start ``fn(*args, **kwargs)``; returns an object whose ``result()`` gives its value
-    (or raises its exception). Forked when :func:`parallel`, else run here and now."""
+    (or raises its exception). Forked when :func:`parallel`, else run in this process when
+    ``result()`` is first asked for."""
     if parallel():
         return _Forked(fn, args, kwargs)
-    return _Done(fn, args, kwargs)
+    return _Here(fn, args, kwargs)
 
 
 class _Waiting:
-    """A step that runs ``prepare()`` at once and ``fn(data)`` when :meth:`send` gives it
-    ``data``, in this process."""
+    """A step whose ``prepare()`` and then ``fn(data)`` run in this process on
+    :meth:`send` (in the order of a one-process build)."""
 
     def __init__(self, fn: Callable[[Any], Any], prepare: Callable[[], Any] | None) -> None:
-        self._fn, self._done = fn, None
-        self._prepared = _Done(prepare or (lambda: None), (), {})
+        self._fn, self._prepare, self._done = fn, prepare, None
 
     def send(self, data: Any) -> None:
-        try:
-            self._prepared.result()
-        except Exception as exc:  # noqa: BLE001 - the preparation's error, for result()
-            self._done = _Done(_raise, (exc,), {})
-            return
-        self._done = _Done(self._fn, (data,), {})
+        if self._done is not None:
+            raise RuntimeError("internal error: a waiting step was sent data twice")
+
+        def run():
+            if self._prepare is not None:
+                self._prepare()
+            return self._fn(data)
+
+        self._done = _Here(run, (), {})
 
     def result(self) -> Any:
         if self._done is None:
-            raise AerorepError("internal error: result() asked of a step that was sent nothing")
+            raise RuntimeError("internal error: result() asked of a step that was sent nothing")
         return self._done.result()
 
     def close(self) -> None:
         pass
 
 
-def _raise(exc: Exception):
-    raise exc
-
-
 class _WaitingForked:
-    """:class:`_Waiting` in a forked child: ``prepare()`` runs there while the parent goes
-    on; the data goes to the child through a second pipe."""
+    """:class:`_Waiting` in a forked child: ``prepare()`` runs there at once while the
+    parent goes on; the data goes to the child through a second pipe, as a length and a
+    pickle (children forked later may hold copies of its write end, so the pipe's end of
+    file does not mark the end of the data)."""
 
     def __init__(self, fn: Callable[[Any], Any], prepare: Callable[[], Any] | None) -> None:
-        data_read, self._data_write = os.pipe()
-        data_write = self._data_write
+        data_read, data_write = os.pipe()
 
         def step():
-            os.close(data_write)  # the child's copy; the parent's goes with send() or close()
+            os.close(data_write)  # the child's copy: the parent's goes with send() or close()
             if prepare is not None:
                 prepare()
-            # a length, then the pickle: children forked after this one hold copies of the
-            # write end, so the end of the data cannot be told by the pipe's end of file
             with os.fdopen(data_read, "rb") as pipe:
                 header = pipe.read(8)
                 if len(header) < 8:  # the parent gave up: nothing to do
@@ -203,38 +297,61 @@ class _WaitingForked:
                 payload = pipe.read(int.from_bytes(header, "little"))
             return fn(pickle.loads(payload))
 
-        self._child = _Forked(step, (), {})
+        step.__qualname__ = _name(fn)
+        try:
+            self._child = _Forked(step, (), {}, keep_in_child=(data_read,))
+        except BaseException:
+            os.close(data_read)
+            os.close(data_write)
+            raise
         os.close(data_read)
+        self._data_write: int | None = data_write
+        _parent_fds.add(data_write)
         self._sent = False
 
+    def _close_data(self) -> None:
+        if self._data_write is not None:
+            _parent_fds.discard(self._data_write)
+            with contextlib.suppress(OSError):
+                os.close(self._data_write)
+            self._data_write = None
+
     def send(self, data: Any) -> None:
-        payload = pickle.dumps(data, protocol=5)
-        with os.fdopen(self._data_write, "wb") as pipe:
-            pipe.write(len(payload).to_bytes(8, "little") + payload)
+        if self._sent:
+            raise RuntimeError("internal error: a waiting step was sent data twice")
         self._sent = True
+        payload = pickle.dumps(data, protocol=5)
+        fd, self._data_write = self._data_write, None
+        _parent_fds.discard(fd)
+        try:
+            with os.fdopen(fd, "wb") as pipe:
+                pipe.write(len(payload).to_bytes(8, "little") + payload)
+        except BrokenPipeError:
+            pass  # the child has ended already (its preparation failed): result() says why
 
     def result(self) -> Any:
         if not self._sent:
-            raise AerorepError("internal error: result() asked of a step that was sent nothing")
+            raise RuntimeError("internal error: result() asked of a step that was sent nothing")
         return self._child.result()
 
     def close(self) -> None:
         """Stop a child that was sent nothing (the build failed first), and reap it."""
+        if os.getpid() != self._child._owner:
+            return
         if not self._sent:
             self._sent = True
-            with contextlib.suppress(OSError):
-                os.close(self._data_write)
-            with contextlib.suppress(OSError):
-                os.kill(self._child.pid, signal.SIGTERM)
-        with contextlib.suppress(Exception):
-            self._child.result()
+            self._close_data()
+            self._child.stop()
+        else:
+            with contextlib.suppress(Exception):
+                self._child.result()
 
 
 @contextlib.contextmanager
 def waiting_for_input(fn: Callable[[Any], Any], prepare: Callable[[], Any] | None = None):
     """A step ``fn(data)`` whose ``prepare()`` (say, a slow import) starts now and whose
-    data comes later by ``send(data)``; ``result()`` then gives ``fn(data)``. Forked when
-    :func:`parallel`; the child is stopped and reaped when the block ends."""
+    data comes later by ``send(data)``, once; ``result()`` then gives ``fn(data)``. Forked
+    when :func:`parallel`; the child is stopped and reaped when the block ends."""
     step = _WaitingForked(fn, prepare) if parallel() else _Waiting(fn, prepare)
     try:
         yield step

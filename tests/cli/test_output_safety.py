@@ -76,3 +76,19 @@ def test_bad_source_date_epoch_is_bad_input(value):
     done = run("check", str(MODEL), env={"SOURCE_DATE_EPOCH": value})
     assert done.returncode == 2
     assert "SOURCE_DATE_EPOCH" in done.stderr and "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_weasyprint_that_cannot_load_is_the_same_clear_error_with_or_without_workers(
+        tmp_path, jobs):
+    fake = tmp_path / "fake" / "weasyprint"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text('raise OSError("cannot load library libpango-1.0-0")\n')
+    full = dict(os.environ, PYTHONPATH=os.pathsep.join([str(fake.parent), str(ROOT / "src")]))
+    done = subprocess.run([sys.executable, "-m", "aerorep.cli", "build", str(MODEL), "-o",
+                           str(tmp_path / "out"), "-q", "-j", jobs], capture_output=True,
+                          text=True, env=full, cwd=ROOT, check=False)
+    assert done.returncode == 2, done.stderr
+    assert "cannot make the PDF: WeasyPrint could not load" in done.stderr
+    assert "--no-pdf" in done.stderr and "Traceback" not in done.stderr
+    assert not (tmp_path / "out").exists()  # nothing half-written

@@ -134,6 +134,7 @@ def test_failed_build_keeps_the_previous_report(tmp_path, monkeypatch):
 
 def test_same_inputs_same_html_and_summary_in_one_process_or_two(tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    monkeypatch.setattr("aerorep.parallel.fork_is_safe", lambda: True)  # browser tests' threads
     vehicle = aerorep.load_vehicle(ROOT / "vehicles" / "hpr_k650.yaml")
     # jobs 2: the studies, the dispersed flights and half the figures in forked workers
     a = build_report(vehicle, tmp_path / "a", pdf=False, jobs=1)

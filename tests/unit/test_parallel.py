@@ -15,6 +15,15 @@ from aerorep.errors import AerorepError, InputError
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="no os.fork on this platform")
 
 
+@pytest.fixture(autouse=True)
+def _fork_even_with_other_threads(request, monkeypatch):
+    """Other tests (the browser's) leave threads running, so aerorep would not fork; these
+    tests are about the forking itself (but those on threads and on no fork)."""
+    name = request.node.name
+    if hasattr(os, "fork") and "threads" not in name and "without_fork" not in name:
+        monkeypatch.setattr(parallel, "fork_is_safe", lambda: True)
+
+
 def _square(x, *, plus=0):
     return x * x + plus
 
@@ -44,7 +53,7 @@ def _die():
     os._exit(3)
 
 
-@pytest.mark.parametrize("jobs", [1, 2])
+@pytest.mark.parametrize("jobs", [1, pytest.param(2, marks=needs_fork)])
 def test_a_step_gives_its_value_whether_forked_or_not(jobs):
     with parallel.lanes(jobs):
         step = parallel.in_background(_square, 7, plus=1)
@@ -72,19 +81,96 @@ def test_an_input_error_comes_back_whole(jobs):
 
 
 @needs_fork
-def test_an_exception_that_cannot_be_pickled_comes_back_as_its_traceback():
+def test_a_bug_in_a_worker_is_an_internal_error_with_the_workers_traceback():
     with parallel.lanes(2):
         step = parallel.in_background(_raise_unpicklable)
-        with pytest.raises(AerorepError, match="_Unpicklable: 1 and 2"):
+        with pytest.raises(parallel.WorkerError, match="_raise_unpicklable: .*_Unpicklable: "
+                                                       "1 and 2") as info:
             step.result()
+    assert not isinstance(info.value, AerorepError)  # the CLI's exit code 1, not 2
+    assert "Traceback" in info.value.__notes__[0] and "_raise_unpicklable" in \
+        info.value.__notes__[0]
 
 
 @needs_fork
 def test_a_worker_that_dies_gives_an_internal_error_not_a_hang():
     with parallel.lanes(2):
         step = parallel.in_background(_die)
-        with pytest.raises(AerorepError, match="ended without a result"):
+        with pytest.raises(parallel.WorkerError, match="_die ended without a result "
+                                                       r"\(exit code 3\)"):
             step.result()
+
+
+def _raise_value_error():
+    raise ValueError("a bug")
+
+
+def test_a_bug_is_an_internal_error_in_one_process_too():
+    step = parallel.in_background(_raise_value_error)
+    with pytest.raises(ValueError, match="a bug"):
+        step.result()
+
+
+def test_in_one_process_a_step_runs_when_its_result_is_asked_for():
+    calls = []
+    step = parallel.in_background(calls.append, 1)
+    assert calls == []  # the order of the one-process build: nothing ran yet
+    step.result()
+    assert calls == [1]
+
+
+@needs_fork
+def test_a_failed_preparation_is_reported_even_after_the_worker_has_ended():
+    def prepare():
+        raise AerorepError("cannot make the PDF: WeasyPrint could not load")
+
+    with parallel.lanes(2), parallel.waiting_for_input(_square, prepare=prepare) as step:
+        time.sleep(0.5)  # the worker has failed and closed its end of the data pipe
+        step.send(3)  # no BrokenPipeError
+        with pytest.raises(AerorepError, match="WeasyPrint could not load"):
+            step.result()
+
+
+@needs_fork
+def test_leaving_lanes_by_an_exception_stops_the_running_workers():
+    with pytest.raises(KeyError), parallel.lanes(2):
+        slow = parallel.in_background(time.sleep, 600)
+        raise KeyError("the build failed")
+    assert os.WIFSIGNALED(slow.status) and os.WTERMSIG(slow.status) == signal.SIGKILL
+
+
+@needs_fork
+def test_a_worker_given_up_on_does_not_close_other_files():
+    with parallel.lanes(2):
+        step = parallel.in_background(_die)
+        with pytest.raises(parallel.WorkerError):
+            step.result()
+    read_end, write_end = os.pipe()  # may reuse the numbers of the worker's pipe
+    try:
+        del step
+        import gc
+
+        gc.collect()
+        os.write(write_end, b"x")  # still open
+        assert os.read(read_end, 1) == b"x"
+    finally:
+        os.close(read_end)
+        os.close(write_end)
+
+
+def test_without_fork_an_explicit_jobs_still_runs_in_one_process(monkeypatch):
+    monkeypatch.delattr(os, "fork", raising=False)
+    with parallel.lanes(2) as jobs:
+        assert jobs == 1
+        assert parallel.in_background(_square, 3).result() == 9
+
+
+def test_a_waiting_step_takes_its_data_once():
+    with parallel.waiting_for_input(_square) as step:
+        step.send(2)
+        with pytest.raises(RuntimeError, match="sent data twice"):
+            step.send(3)
+        assert step.result() == 4
 
 
 @pytest.mark.parametrize("jobs", [1, 2])
@@ -111,7 +197,7 @@ def test_a_waiting_step_that_is_never_sent_anything_is_stopped_not_waited_for():
             _square, prepare=lambda: time.sleep(600)) as step:
         pass  # the build failed before it had anything to send
     status = step._child.status
-    assert os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGTERM
+    assert os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGKILL
 
 
 @needs_fork
@@ -126,9 +212,10 @@ def test_data_reaches_a_waiting_step_while_later_workers_hold_copies_of_its_pipe
 def test_aerorep_jobs_is_read_and_checked(monkeypatch):
     monkeypatch.setenv("AEROREP_JOBS", "1")
     assert parallel.available_jobs() == 1
-    monkeypatch.setenv("AEROREP_JOBS", "two")
-    with pytest.raises(AerorepError, match="AEROREP_JOBS must be a whole number"):
-        parallel.available_jobs()
+    for text in ("two", "0", "²"):
+        monkeypatch.setenv("AEROREP_JOBS", text)
+        with pytest.raises(AerorepError, match="AEROREP_JOBS must be a whole number"):
+            parallel.available_jobs()
 
 
 @needs_fork

@@ -43,15 +43,11 @@ _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 
 @lru_cache(maxsize=1)
 def _registry():
-    """pint's registry, its parsed definitions cached in the user's cache folder (pint's
-    ``cache_folder=":auto:"``: 0.02 s instead of 0.3 s per process); without a writable
-    cache folder, parsed afresh."""
+    # Not pint's cache_folder=":auto:" (0.3 s faster): its cache files are written in place,
+    # so concurrent builds can leave a spliced or truncated file behind.
     import pint
 
-    try:
-        return pint.UnitRegistry(cache_folder=":auto:")
-    except Exception:  # noqa: BLE001 - the cache is an optimisation only
-        return pint.UnitRegistry()
+    return pint.UnitRegistry()
 
 
 def _is_number(value: object) -> bool:

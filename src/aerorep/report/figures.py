@@ -131,10 +131,15 @@ def draw(pending: list[PendingFigure]) -> dict[int, str]:
         side = 0 if load[0] <= load[1] else 1
         (here, there)[side].append(p)
         load[side] += max(1, len(p.figure.axes))
-    child = parallel.in_background(lambda: [_svg_text(p.figure) for p in there])
+    child = parallel.in_background(_svg_texts, there)
     drawn = {id(p): _svg_text(p.figure) for p in here}
     drawn.update(zip((id(p) for p in there), child.result()))
     return drawn
+
+
+def _svg_texts(pending: list[PendingFigure]) -> list[str]:
+    """The SVG of each pending figure, in order (a worker's share of :func:`draw`)."""
+    return [_svg_text(p.figure) for p in pending]
 
 
 def to_svg(fig: Figure) -> str:
