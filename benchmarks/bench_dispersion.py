@@ -13,25 +13,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DISPERSION = """
-recovery: {cd_s: 1.2 m^2, deploy: apogee}
-dispersion:
-  thrust_scale: {normal: [1.0, 0.03]}
-  thrust_misalignment: {normal: [0 deg, 0.1 deg]}
-  fin_cant: {normal: [0 deg, 0.05 deg]}
-  dry_mass: {normal: [6.2 kg, 0.1 kg]}
-  dry_cg: {normal: [1.20 m, 0.01 m]}
-  cd_scale: {normal: [1.0, 0.05]}
-  launch_elevation: {normal: [85 deg, 1 deg]}
-  launch_azimuth: {uniform: [0 deg, 360 deg]}
-  wind_speed: {uniform: [0 m/s, 8 m/s]}
-  wind_direction: {uniform: [0 deg, 360 deg]}
-"""
 
 
 def main() -> None:
-    import shutil
-    import tempfile
 
     import pandas as pd
 
@@ -50,11 +34,7 @@ def main() -> None:
         print(f"  {name:20s} single {single:12.2f} m  batch {batch:12.2f} m  "
               f"diff {100 * (batch / single - 1):+.4f} %")
 
-    folder = Path(tempfile.mkdtemp(prefix="aerorep-bench-"))
-    shutil.copytree(ROOT / "vehicles" / "motors", folder / "motors")
-    path = folder / "hpr.yaml"
-    path.write_text((ROOT / "vehicles" / "hpr_k650.yaml").read_text() + DISPERSION)
-    vehicle = load_vehicle(path)
+    vehicle = load_vehicle(ROOT / "vehicles" / "hpr_k650.yaml")  # its own dispersion: block
     tables = prepare_dispersion(vehicle)
     for descent in ("ballistic", "parachute"):
         t0 = time.perf_counter()
@@ -76,7 +56,6 @@ def main() -> None:
                   f"{n / dt:7.1f} flights/s")
     pd.testing.assert_frame_equal(local.to_frame(), remote.to_frame())
     print("in-process and cluster results identical")
-    shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":
