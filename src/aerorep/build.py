@@ -100,9 +100,9 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
         The OpenRocket design the vehicle was imported from: with stored simulation data
         the report gains the section "OpenRocket comparison".
     jobs : int, optional
-        Processes the build may use (:func:`aerorep.parallel.lanes`; default: up to 2 where
-        the platform can fork, or ``AEROREP_JOBS``). 1 computes everything in this process;
-        the report is the same either way.
+        1 computes everything in this process; more lets the independent steps run in
+        forked workers where forking is safe (:func:`aerorep.parallel.lanes`; default:
+        ``AEROREP_JOBS``, else 2 with two cores). The report is the same either way.
 
     Returns
     -------
