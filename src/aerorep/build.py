@@ -149,9 +149,9 @@ def pdf_renderer(pdf: bool = True):
     if not pdf:
         yield None
         return
-    from aerorep.report.render import prepare_pdf, render_pdf
+    from aerorep.report.render import prepare_pdf, render_pdf_in_two_parts
 
-    with parallel.waiting_for_input(render_pdf, prepare=prepare_pdf) as step:
+    with parallel.waiting_for_input(render_pdf_in_two_parts, prepare=prepare_pdf) as step:
         yield step
 
 
@@ -169,17 +169,24 @@ BUILD_DISPERSION_FLIGHTS = 500
 
 def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocket=None,
                       stack=None, dispersion=None) -> Path:
-    from aerorep.report.context import build_context
-    from aerorep.report.render import render_html
+    from aerorep.report import figures
+    from aerorep.report.context import undrawn_context, with_figures
+    from aerorep.report.render import figure_placeholder, render_html
 
+    context, pending = undrawn_context(results, timestamp=timestamp, openrocket=openrocket,
+                                       stack=stack, dispersion=dispersion)
+    if pdf_step is not None:
+        say("laying out the PDF")  # in the PDF's process, while the figures are drawn here
+        pdf_step.send(render_html(with_figures(context, {
+            id(p): figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending)})))
     say("drawing figures")
-    context = build_context(results, timestamp=timestamp, openrocket=openrocket, stack=stack,
-                            dispersion=dispersion)
+    drawn = figures.draw(pending)
+    context = with_figures(context, drawn)
     say("rendering HTML")
     html = render_html(context)
     if pdf_step is not None:
         say("rendering PDF")
-        pdf_step.send(html)  # rendered while the data files are made
+        pdf_step.send([drawn[id(p)] for p in pending])  # drawn while the data files are made
     files = {
         "index.html": html.encode("utf-8"),
         "summary.json": (json.dumps(context.summary, indent=2, sort_keys=False) + "\n").encode(),

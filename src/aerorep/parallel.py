@@ -250,27 +250,42 @@ def in_background(fn: Callable[..., Any], *args, **kwargs):
     return _Here(fn, args, kwargs)
 
 
-class _Waiting:
-    """A step whose ``prepare()`` and then ``fn(data)`` run in this process on
-    :meth:`send` (in the order of a one-process build)."""
+class _MoreAskedThanSent(RuntimeError):
+    """A waiting step asked for more data than its parent sent: an internal error."""
 
-    def __init__(self, fn: Callable[[Any], Any], prepare: Callable[[], Any] | None) -> None:
-        self._fn, self._prepare, self._done = fn, prepare, None
+
+class _Waiting:
+    """A step whose ``prepare()`` and then ``fn(receive)`` run in this process when its
+    result is asked for (in the order of a one-process build); ``receive()`` gives the data
+    sent, in order."""
+
+    def __init__(self, fn: Callable[[Callable[[], Any]], Any],
+                 prepare: Callable[[], Any] | None) -> None:
+        self._fn, self._prepare = fn, prepare
+        self._sent: list[Any] = []
+        self._done: _Here | None = None
 
     def send(self, data: Any) -> None:
         if self._done is not None:
-            raise RuntimeError("internal error: a waiting step was sent data twice")
-
-        def run():
-            if self._prepare is not None:
-                self._prepare()
-            return self._fn(data)
-
-        self._done = _Here(run, (), {})
+            raise RuntimeError("internal error: data sent to a waiting step after its result")
+        self._sent.append(data)
 
     def result(self) -> Any:
         if self._done is None:
-            raise RuntimeError("internal error: result() asked of a step that was sent nothing")
+            sent = list(self._sent)
+
+            def receive():
+                if not sent:
+                    raise _MoreAskedThanSent(
+                        f"internal error: {_name(self._fn)} asked for more data than was sent")
+                return sent.pop(0)
+
+            def run():
+                if self._prepare is not None:
+                    self._prepare()
+                return self._fn(receive)
+
+            self._done = _Here(run, (), {})
         return self._done.result()
 
     def close(self) -> None:
@@ -279,23 +294,29 @@ class _Waiting:
 
 class _WaitingForked:
     """:class:`_Waiting` in a forked child: ``prepare()`` runs there at once while the
-    parent goes on; the data goes to the child through a second pipe, as a length and a
-    pickle (children forked later may hold copies of its write end, so the pipe's end of
-    file does not mark the end of the data)."""
+    parent goes on; each ``send(data)`` goes to the child through a second pipe, as a
+    length and a pickle (children forked later may hold copies of its write end, so the
+    pipe's end of file does not mark the end of the data), and the child's ``fn`` starts
+    on the first while the parent prepares the next."""
 
-    def __init__(self, fn: Callable[[Any], Any], prepare: Callable[[], Any] | None) -> None:
+    def __init__(self, fn: Callable[[Callable[[], Any]], Any],
+                 prepare: Callable[[], Any] | None) -> None:
         data_read, data_write = os.pipe()
 
         def step():
-            os.close(data_write)  # the child's copy: the parent's goes with send() or close()
+            os.close(data_write)  # the child's copy: the parent's goes with result() or close()
             if prepare is not None:
                 prepare()
             with os.fdopen(data_read, "rb") as pipe:
-                header = pipe.read(8)
-                if len(header) < 8:  # the parent gave up: nothing to do
-                    return None
-                payload = pipe.read(int.from_bytes(header, "little"))
-            return fn(pickle.loads(payload))
+
+                def receive():
+                    header = pipe.read(8)
+                    if len(header) < 8:
+                        raise _MoreAskedThanSent(
+                            f"internal error: {_name(fn)} asked for more data than was sent")
+                    return pickle.loads(pipe.read(int.from_bytes(header, "little")))
+
+                return fn(receive)
 
         step.__qualname__ = _name(fn)
         try:
@@ -307,7 +328,7 @@ class _WaitingForked:
         os.close(data_read)
         self._data_write: int | None = data_write
         _parent_fds.add(data_write)
-        self._sent = False
+        self._asked = False  # result() was asked: no more data, the child is the result's
 
     def _close_data(self) -> None:
         if self._data_write is not None:
@@ -317,41 +338,44 @@ class _WaitingForked:
             self._data_write = None
 
     def send(self, data: Any) -> None:
-        if self._sent:
-            raise RuntimeError("internal error: a waiting step was sent data twice")
-        self._sent = True
+        if self._asked:
+            raise RuntimeError("internal error: data sent to a waiting step after its result")
+        if self._data_write is None:
+            return  # the child has ended already (its preparation failed): result() says why
         payload = pickle.dumps(data, protocol=5)
-        fd, self._data_write = self._data_write, None
-        _parent_fds.discard(fd)
+        message = memoryview(len(payload).to_bytes(8, "little") + payload)
         try:
-            with os.fdopen(fd, "wb") as pipe:
-                pipe.write(len(payload).to_bytes(8, "little") + payload)
+            while message:
+                message = message[os.write(self._data_write, message):]
         except BrokenPipeError:
-            pass  # the child has ended already (its preparation failed): result() says why
+            self._close_data()  # as above: result() says why
 
     def result(self) -> Any:
-        if not self._sent:
-            raise RuntimeError("internal error: result() asked of a step that was sent nothing")
+        self._asked = True
+        self._close_data()  # the end of the data: a child asking for more is told so
         return self._child.result()
 
     def close(self) -> None:
-        """Stop a child that was sent nothing (the build failed first), and reap it."""
+        """Stop a child whose result was not asked for (the build failed first: it may wait
+        for data that will not come), and reap it."""
         if os.getpid() != self._child._owner:
             return
-        if not self._sent:
-            self._sent = True
-            self._close_data()
+        self._close_data()
+        if not self._asked:
+            self._asked = True
             self._child.stop()
-        else:
-            with contextlib.suppress(Exception):
-                self._child.result()
 
 
 @contextlib.contextmanager
-def waiting_for_input(fn: Callable[[Any], Any], prepare: Callable[[], Any] | None = None):
-    """A step ``fn(data)`` whose ``prepare()`` (say, a slow import) starts now and whose
-    data comes later by ``send(data)``, once; ``result()`` then gives ``fn(data)``. Forked
-    when :func:`parallel`; the child is stopped and reaped when the block ends."""
+def waiting_for_input(fn: Callable[[Callable[[], Any]], Any],
+                      prepare: Callable[[], Any] | None = None):
+    """A step ``fn(receive)`` whose ``prepare()`` (say, a slow import) starts now and whose
+    data comes later: each ``send(data)`` is what the step's next ``receive()`` returns, so
+    the step can start on the first part while the caller makes the next. ``result()``
+    (after the last ``send``) gives ``fn``'s value. Forked when :func:`parallel`, else run
+    here when the result is asked for; the child is stopped and reaped when the block ends
+    without its result.
+    """
     step = _WaitingForked(fn, prepare) if parallel() else _Waiting(fn, prepare)
     try:
         yield step

@@ -28,6 +28,10 @@ def _square(x, *, plus=0):
     return x * x + plus
 
 
+def _square_of_sent(receive):
+    return receive() ** 2
+
+
 def _pid():
     return os.getpid()
 
@@ -124,7 +128,7 @@ def test_a_failed_preparation_is_reported_even_after_the_worker_has_ended():
     def prepare():
         raise AerorepError("cannot make the PDF: WeasyPrint could not load")
 
-    with parallel.lanes(2), parallel.waiting_for_input(_square, prepare=prepare) as step:
+    with parallel.lanes(2), parallel.waiting_for_input(_square_of_sent, prepare=prepare) as step:
         time.sleep(0.5)  # the worker has failed and closed its end of the data pipe
         step.send(3)  # no BrokenPipeError
         with pytest.raises(AerorepError, match="WeasyPrint could not load"):
@@ -165,17 +169,58 @@ def test_without_fork_an_explicit_jobs_still_runs_in_one_process(monkeypatch):
         assert parallel.in_background(_square, 3).result() == 9
 
 
-def test_a_waiting_step_takes_its_data_once():
-    with parallel.waiting_for_input(_square) as step:
-        step.send(2)
-        with pytest.raises(RuntimeError, match="sent data twice"):
+@pytest.mark.parametrize("jobs", [1, pytest.param(2, marks=needs_fork)])
+def test_a_waiting_step_receives_what_was_sent_in_order_and_no_more_after_its_result(jobs):
+    with parallel.lanes(jobs), parallel.waiting_for_input(
+            lambda receive: [receive(), receive()]) as step:
+        step.send("first")
+        step.send({"second": 2})
+        assert step.result() == ["first", {"second": 2}]
+        with pytest.raises(RuntimeError, match="after its result"):
             step.send(3)
-        assert step.result() == 4
+
+
+@needs_fork
+def test_a_forked_waiting_step_starts_on_the_first_part_before_the_second_is_sent(tmp_path):
+    marker = tmp_path / "started"
+
+    def step_fn(receive):
+        first = receive()
+        marker.write_text(first)  # the parent waits for this before it sends the rest
+        return first + receive()
+
+    with parallel.lanes(2), parallel.waiting_for_input(step_fn) as step:
+        step.send("lay out; ")
+        deadline = time.monotonic() + 60
+        while not marker.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert marker.read_text() == "lay out; "
+        step.send("then draw")
+        assert step.result() == "lay out; then draw"
+
+
+@pytest.mark.parametrize("jobs", [1, pytest.param(2, marks=needs_fork)])
+def test_a_waiting_step_asking_for_more_than_was_sent_is_an_internal_error(jobs):
+    with parallel.lanes(jobs), parallel.waiting_for_input(
+            lambda receive: [receive(), receive()]) as step:
+        step.send("only one")
+        with pytest.raises(RuntimeError, match="asked for more data than was sent"):
+            step.result()
+
+
+@needs_fork
+def test_a_waiting_step_given_up_on_halfway_is_stopped_not_waited_for():
+    with pytest.raises(KeyError), parallel.lanes(2), parallel.waiting_for_input(
+            lambda receive: [receive(), receive()]) as step:
+        step.send("the layout")
+        raise KeyError("a figure failed to draw")
+    status = step._child.status
+    assert os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGKILL
 
 
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_a_waiting_step_prepares_first_and_computes_on_send(jobs):
-    with parallel.lanes(jobs), parallel.waiting_for_input(_square, prepare=lambda: None) as step:
+    with parallel.lanes(jobs), parallel.waiting_for_input(_square_of_sent, prepare=lambda: None) as step:
         step.send(12)
         assert step.result() == 144
 
@@ -185,7 +230,7 @@ def test_a_failed_preparation_is_raised_by_result(jobs):
     def prepare():
         raise AerorepError("cannot make the PDF: WeasyPrint could not load")
 
-    with parallel.lanes(jobs), parallel.waiting_for_input(_square, prepare=prepare) as step:
+    with parallel.lanes(jobs), parallel.waiting_for_input(_square_of_sent, prepare=prepare) as step:
         step.send(3)
         with pytest.raises(AerorepError, match="WeasyPrint could not load"):
             step.result()
@@ -194,7 +239,7 @@ def test_a_failed_preparation_is_raised_by_result(jobs):
 @needs_fork
 def test_a_waiting_step_that_is_never_sent_anything_is_stopped_not_waited_for():
     with parallel.lanes(2), parallel.waiting_for_input(
-            _square, prepare=lambda: time.sleep(600)) as step:
+            _square_of_sent, prepare=lambda: time.sleep(600)) as step:
         pass  # the build failed before it had anything to send
     status = step._child.status
     assert os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGKILL
@@ -202,7 +247,7 @@ def test_a_waiting_step_that_is_never_sent_anything_is_stopped_not_waited_for():
 
 @needs_fork
 def test_data_reaches_a_waiting_step_while_later_workers_hold_copies_of_its_pipe():
-    with parallel.lanes(2), parallel.waiting_for_input(len) as step:
+    with parallel.lanes(2), parallel.waiting_for_input(lambda receive: len(receive())) as step:
         other = parallel.in_background(time.sleep, 0.5)  # forked later: inherits the pipe
         step.send("x" * 1_000_000)  # more than a pipe holds
         assert step.result() == 1_000_000

@@ -6,6 +6,7 @@ in m or mm, angles in degrees. Templates only lay the data out.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass, field
@@ -74,15 +75,34 @@ def build_context(results: Results, *, timestamp: datetime | None = None,
     The figures are drawn together at the end (:func:`aerorep.report.figures.draw`), in
     parallel inside :func:`aerorep.parallel.lanes`. See :func:`_context` for the rest.
     """
+    context, pending = undrawn_context(results, timestamp=timestamp, openrocket=openrocket,
+                                       stack=stack, dispersion=dispersion)
+    return with_figures(context, figures.draw(pending))
+
+
+def undrawn_context(results: Results, *, timestamp: datetime | None = None,
+                    openrocket=None, stack=None, dispersion=None,
+                    ) -> tuple[ReportContext, list[figures.PendingFigure]]:
+    """:func:`build_context` before its figures are drawn: the context, whose figures are
+    :class:`~aerorep.report.figures.PendingFigure`, and those figures in the order made
+    (:func:`with_figures` puts their SVG in)."""
     with figures.drawn_later() as pending:
         context = _context(results, timestamp=timestamp, openrocket=openrocket, stack=stack,
                            dispersion=dispersion)
-    drawn = figures.draw(pending)
-    for section in context.sections + context.appendices:
-        section.items[:] = [FigureData(item.key, item.caption, drawn[id(item.svg)])
-                            if isinstance(item, FigureData) and id(item.svg) in drawn else item
-                            for item in section.items]
-    return context
+    return context, pending
+
+
+def with_figures(context: ReportContext, svg: dict[int, str]) -> ReportContext:
+    """A copy of ``context`` whose pending figures are the SVG text ``svg[id(pending)]``
+    (the drawn figure, or a placeholder of its size)."""
+    def items(section: Section) -> Section:
+        return dataclasses.replace(section, items=[
+            FigureData(item.key, item.caption, svg[id(item.svg)])
+            if isinstance(item, FigureData) and id(item.svg) in svg else item
+            for item in section.items])
+
+    return dataclasses.replace(context, sections=[items(s) for s in context.sections],
+                               appendices=[items(s) for s in context.appendices])
 
 
 def _context(results: Results, *, timestamp: datetime | None = None,

@@ -96,6 +96,12 @@ class PendingFigure:
     def __str__(self) -> str:
         raise RuntimeError("internal error: a figure of the report was never drawn")
 
+    @property
+    def size_pt(self) -> tuple[float, float]:
+        """Width and height [pt] of the figure, as its SVG's ``viewBox`` will give them."""
+        width, height = self.figure.get_size_inches() * 72.0
+        return float(width), float(height)
+
 
 _pending: list[PendingFigure] | None = None  # collecting, inside drawn_later()
 

@@ -94,3 +94,82 @@ def render_pdf(html: str) -> bytes:
     """The report as PDF bytes, rendered by WeasyPrint from ``html`` (:func:`pdf_html`)."""
     HTML = _weasyprint()
     return HTML(string=pdf_html(html), base_url=str(templates_dir())).write_pdf()
+
+
+def _viewbox_number(x: float) -> str:
+    return f"{x:f}".rstrip("0").rstrip(".")  # as matplotlib writes a viewBox
+
+
+def figure_placeholder(number: int, width_pt: float, height_pt: float) -> str:
+    """An empty SVG the size of figure ``number``: :func:`render_pdf_in_two_parts` lays the
+    pages out with it while the figure is drawn."""
+    return (f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {_viewbox_number(width_pt)} '
+            f'{_viewbox_number(height_pt)}" data-aerorep-figure="{int(number)}"></svg>')
+
+
+_PLACEHOLDER = re.compile(r'<svg xmlns="http://www.w3.org/2000/svg" viewBox="[^"]*" '
+                          r'data-aerorep-figure="(\d+)"></svg>')
+
+
+def render_pdf_in_two_parts(receive) -> bytes:
+    """The report as PDF bytes, laid out while its figures are still being drawn.
+
+    ``receive()`` gives first the report's HTML with each figure a
+    :func:`figure_placeholder`, then the list of the figures' SVG in placeholder order.
+    WeasyPrint lays the pages out from the first (a figure's box depends only on its
+    aspect ratio, which its placeholder has); each placeholder's image is then replaced by
+    its figure and the pages are drawn. The PDF is, byte for byte, the one
+    :func:`render_pdf` makes of the finished HTML (tested), which is what this does
+    instead if the images cannot be replaced (WeasyPrint's layout tree is not public API).
+    """
+    HTML = _weasyprint()
+    from weasyprint.text.fonts import FontConfiguration
+
+    fonts = FontConfiguration()
+    html = receive()
+    document = HTML(string=pdf_html(html), base_url=str(templates_dir())).render(
+        font_config=fonts)
+    svgs = receive()
+    if _put_figures_in(document, svgs, fonts):
+        return document.write_pdf()
+    return render_pdf(_PLACEHOLDER.sub(lambda m: svgs[int(m.group(1))], html))
+
+
+def _replaced_boxes(document):
+    from weasyprint.formatting_structure.boxes import ReplacedBox
+
+    for page in document.pages:
+        for box in page._page_box.descendants():
+            if isinstance(box, ReplacedBox):
+                yield box
+
+
+def _placeholder_number(box) -> int | None:
+    src = box.element.get("src") if box.element is not None else None
+    prefix = "data:image/svg+xml;base64,"
+    if not src or not src.startswith(prefix) or len(src) > 1000:
+        return None  # not a placeholder (they are short)
+    match = _PLACEHOLDER.fullmatch(base64.b64decode(src[len(prefix):]).decode("utf-8"))
+    return int(match.group(1)) if match else None
+
+
+def _put_figures_in(document, svgs: list[str], fonts) -> bool:
+    """Replace each placeholder image of the laid-out ``document`` by its figure, read by
+    WeasyPrint from a document of the figures alone; False (nothing to rely on) when any
+    placeholder is not found or WeasyPrint's internals are not as expected."""
+    HTML = _weasyprint()
+    try:
+        drawn = HTML(string=pdf_html("".join(f"<p>{svg}</p>" for svg in svgs)),
+                     base_url=str(templates_dir())).render(font_config=fonts)
+        images = [box.replacement for box in _replaced_boxes(drawn)]
+        if len(images) != len(svgs):
+            return False
+        replaced = set()
+        for box in _replaced_boxes(document):
+            number = _placeholder_number(box)
+            if number is not None and number < len(images):
+                box.replacement = images[number]
+                replaced.add(number)
+        return replaced == set(range(len(svgs)))
+    except (AttributeError, ImportError, TypeError, ValueError):  # internals changed
+        return False

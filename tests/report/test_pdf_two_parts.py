@@ -1,0 +1,84 @@
+"""The PDF laid out while its figures are drawn (render_pdf_in_two_parts) is the PDF of the
+finished HTML, byte for byte, with the figures in their places."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import pytest
+from matplotlib.figure import Figure
+from pypdf import PdfReader
+
+import aerorep
+from aerorep.build import build_report
+from aerorep.report import figures, render
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _figure(label: str, height: float) -> figures.PendingFigure:
+    fig = Figure(figsize=(figures.PAGE_WIDTH_IN, height), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot([0, 1, 2], [0, 1, 4])
+    ax.set_xlabel(label)
+    return figures.PendingFigure(fig)
+
+
+def _document(parts) -> str:
+    body = "".join(f"<p>Paragraph {i}: " + "text " * 200 + f"</p><figure>{part}</figure>"
+                   for i, part in enumerate(parts))
+    return f"<!DOCTYPE html><html><head><title>t</title></head><body>{body}</body></html>"
+
+
+@pytest.fixture(scope="module")
+def pending():
+    return [_figure("first axis label", 3.0), _figure("second axis label", 2.2),
+            _figure("third axis label", 4.1)]
+
+
+def _two_parts(pending):
+    layout = _document(render.figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending))
+    svgs = [figures._svg_text(p.figure) for p in pending]
+    parts = iter([layout, svgs])
+    return render.render_pdf_in_two_parts(lambda: next(parts)), _document(svgs)
+
+
+def test_a_placeholder_has_the_aspect_ratio_of_its_figure(pending):
+    for k, p in enumerate(pending):
+        svg = figures._svg_text(p.figure)
+        box = svg[svg.index('viewBox="') + 9:].split('"')[0]
+        assert f'viewBox="{box}"' in render.figure_placeholder(k, *p.size_pt)
+
+
+def test_the_pdf_laid_out_before_its_figures_is_the_pdf_of_the_finished_html(pending,
+                                                                            monkeypatch):
+    replaced = []
+    put = render._put_figures_in
+    monkeypatch.setattr(render, "_put_figures_in", lambda *a: replaced.append(put(*a)) or
+                        replaced[-1])
+    pdf, finished = _two_parts(pending)
+    assert replaced == [True]  # the figures went into the laid-out pages
+    assert pdf == render.render_pdf(finished)
+    text = "\n".join(page.extract_text() for page in PdfReader(io.BytesIO(pdf)).pages)
+    for label in ("first axis label", "second axis label", "third axis label"):
+        assert label in text
+
+
+def test_when_the_figures_cannot_be_put_in_the_pages_the_finished_html_is_rendered(
+        pending, monkeypatch):
+    monkeypatch.setattr(render, "_put_figures_in", lambda *a: False)
+    pdf, finished = _two_parts(pending)
+    assert pdf == render.render_pdf(finished)
+
+
+def test_a_report_build_puts_every_figure_in_the_laid_out_pages(tmp_path, monkeypatch):
+    replaced = []
+    put = render._put_figures_in
+    monkeypatch.setattr(render, "_put_figures_in", lambda *a: replaced.append(put(*a)) or
+                        replaced[-1])
+    vehicle = aerorep.load_vehicle(ROOT / "vehicles" / "model_rocket.yaml")
+    folder = build_report(vehicle, tmp_path / "out", jobs=1)
+    assert replaced == [True]
+    text = "\n".join(page.extract_text() for page in PdfReader(folder / "report.pdf").pages)
+    assert "time from ignition [s]" in text  # an axis label, drawn in the PDF
