@@ -19,3 +19,36 @@ def test_log_axis_labels_are_plain_text_powers_of_ten():
     assert ax.yaxis.get_minor_formatter()(2.0) == "2"  # under a decade: labelled, as %g
     svg = figures.to_svg(fig)
     assert "10⁻³" in svg and "$" not in svg  # text, not mathtext
+
+
+def test_simplified_svg_keeps_what_is_drawn_and_drops_only_what_is_not():
+    import io
+    import re
+    import xml.etree.ElementTree as ET
+
+    import matplotlib as mpl
+
+    fig = figures._figure(2.0)
+    ax = fig.add_subplot()
+    ax.plot([0, 1, 2], [0, 1, 4], ls="--", marker="o", label="a & <b>")
+    ax.set_xlabel("time from ignition [s]")
+    ax.legend()
+    buf = io.StringIO()
+    with mpl.rc_context(figures.STYLE):
+        fig.savefig(buf, format="svg")
+    raw = buf.getvalue()
+    svg = figures.to_svg(fig)
+    root = ET.fromstring(svg)  # well-formed, in the SVG namespace
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    assert root.get("stroke-linejoin") == "round" and root.get("stroke-linecap") == "butt"
+    assert "style=" not in svg and "<metadata" not in svg and "<style" not in svg
+    # what is referred to (markers, clip paths) keeps its id; nothing else has one
+    ids = set(re.findall(r' id="([^"]+)"', svg))
+    refs = set(re.findall(r'(?:href="#|url\(#)([^")]+)', svg))
+    assert ids == refs and refs
+    # the same text, the same paths, and no group left that only groups
+    assert re.findall(r"<text[^>]*>([^<]*)</text>", svg) == \
+        re.findall(r"<text[^>]*>([^<]*)</text>", raw)
+    assert "a &amp; &lt;b&gt;" in svg
+    assert svg.count("<path") == raw.count("<path") and svg.count("<use") == raw.count("<use")
+    assert "<g>" not in svg
