@@ -170,23 +170,33 @@ BUILD_DISPERSION_FLIGHTS = 500
 def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocket=None,
                       stack=None, dispersion=None) -> Path:
     from aerorep.report import figures
-    from aerorep.report.context import undrawn_context, with_figures
+    from aerorep.report.context import (
+        pending_in_document_order,
+        undrawn_context,
+        with_figures,
+    )
     from aerorep.report.render import figure_placeholder, render_html
 
     context, pending = undrawn_context(results, timestamp=timestamp, openrocket=openrocket,
                                        stack=stack, dispersion=dispersion)
-    if pdf_step is not None:
-        say("laying out the PDF")  # in the PDF's process, while the figures are drawn here
+    if pdf_step is None:
+        say("drawing figures")
+        drawn = figures.draw(pending)
+    else:
+        # the PDF's process lays the pages out while the figures are drawn here, then draws
+        # its pages in order, each figure as it arrives
+        say("laying out the PDF")
+        shown = pending_in_document_order(context)
+        number = {id(p): k for k, p in enumerate(shown)}
         pdf_step.send(render_html(with_figures(context, {
-            id(p): figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending)})))
-    say("drawing figures")
-    drawn = figures.draw(pending)
+            id(p): figure_placeholder(number[id(p)], *p.size_pt) for p in shown}),
+            for_print=True))
+        say("drawing figures")
+        drawn = figures.draw(shown, each=lambda p, svg: pdf_step.send(
+            (number[id(p)], svg), block=False))
     context = with_figures(context, drawn)
     say("rendering HTML")
     html = render_html(context)
-    if pdf_step is not None:
-        say("rendering PDF")
-        pdf_step.send([drawn[id(p)] for p in pending])  # drawn while the data files are made
     files = {
         "index.html": html.encode("utf-8"),
         "summary.json": (json.dumps(context.summary, indent=2, sort_keys=False) + "\n").encode(),

@@ -265,7 +265,7 @@ class _Waiting:
         self._sent: list[Any] = []
         self._done: _Here | None = None
 
-    def send(self, data: Any) -> None:
+    def send(self, data: Any, *, block: bool = True) -> None:  # noqa: ARG002 - as forked
         if self._done is not None:
             raise RuntimeError("internal error: data sent to a waiting step after its result")
         self._sent.append(data)
@@ -329,6 +329,7 @@ class _WaitingForked:
         self._data_write: int | None = data_write
         _parent_fds.add(data_write)
         self._asked = False  # result() was asked: no more data, the child is the result's
+        self._unsent = bytearray()  # sent but not yet taken by the pipe
 
     def _close_data(self) -> None:
         if self._data_write is not None:
@@ -337,22 +338,39 @@ class _WaitingForked:
                 os.close(self._data_write)
             self._data_write = None
 
-    def send(self, data: Any) -> None:
+    def send(self, data: Any, *, block: bool = True) -> None:
+        """Send ``data`` to the child; with ``block`` false, what the pipe does not take at
+        once waits here and goes with a later ``send`` or with :meth:`result` (the caller
+        goes on while the child is busy and not reading)."""
         if self._asked:
             raise RuntimeError("internal error: data sent to a waiting step after its result")
         if self._data_write is None:
             return  # the child has ended already (its preparation failed): result() says why
         payload = pickle.dumps(data, protocol=5)
-        message = memoryview(len(payload).to_bytes(8, "little") + payload)
+        self._unsent += len(payload).to_bytes(8, "little") + payload
+        self._push(block=block)
+
+    def _push(self, *, block: bool) -> None:
+        fd = self._data_write
+        if fd is None:
+            return
+        os.set_blocking(fd, block)
         try:
-            while message:
-                message = message[os.write(self._data_write, message):]
-        except BrokenPipeError:
-            self._close_data()  # as above: result() says why
+            while self._unsent:
+                try:
+                    written = os.write(fd, self._unsent)
+                except BlockingIOError:
+                    return  # the pipe is full: the child is busy
+                del self._unsent[:written]
+        except BrokenPipeError:  # as above: result() says why
+            self._unsent.clear()
+            self._close_data()
 
     def result(self) -> Any:
-        self._asked = True
-        self._close_data()  # the end of the data: a child asking for more is told so
+        if not self._asked:
+            self._asked = True
+            self._push(block=True)
+            self._close_data()  # the end of the data: a child asking for more is told so
         return self._child.result()
 
     def close(self) -> None:

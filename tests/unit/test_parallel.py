@@ -281,3 +281,22 @@ def test_an_inner_default_keeps_the_outer_choice():
         assert jobs == 1 and not parallel.parallel()
     with parallel.lanes(2), parallel.lanes(1):
         assert not parallel.parallel()
+
+
+@needs_fork
+def test_a_send_that_does_not_block_returns_while_the_child_is_busy_not_reading(tmp_path):
+    go = tmp_path / "go"
+
+    def step_fn(receive):
+        first = receive()
+        deadline = time.monotonic() + 60  # the parent sends the rest, then says go
+        while not go.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return first, go.exists(), len(receive()), receive()
+
+    with parallel.lanes(2), parallel.waiting_for_input(step_fn) as step:
+        step.send("layout")
+        step.send("x" * 1_000_000, block=False)  # more than a pipe holds: the rest waits here
+        step.send("last", block=False)
+        go.write_text("")  # reached only if the sends did not wait for the busy child
+        assert step.result() == ("layout", True, 1_000_000, "last")

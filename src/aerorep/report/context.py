@@ -92,6 +92,14 @@ def undrawn_context(results: Results, *, timestamp: datetime | None = None,
     return context, pending
 
 
+def pending_in_document_order(context: ReportContext) -> list[figures.PendingFigure]:
+    """The pending figures of an :func:`undrawn_context` in the order the report shows them
+    (each once)."""
+    return list(dict.fromkeys(
+        item.svg for section in context.sections + context.appendices for item in section.items
+        if isinstance(item, FigureData) and isinstance(item.svg, figures.PendingFigure)))
+
+
 def with_figures(context: ReportContext, svg: dict[int, str]) -> ReportContext:
     """A copy of ``context`` whose pending figures are the SVG text ``svg[id(pending)]``
     (the drawn figure, or a placeholder of its size)."""

@@ -12,7 +12,8 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from xml.sax.saxutils import escape
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import matplotlib as mpl
 import numpy as np
@@ -120,14 +121,24 @@ def drawn_later() -> Iterator[list[PendingFigure]]:
         _pending = previous
 
 
-def draw(pending: list[PendingFigure]) -> dict[int, str]:
+def draw(pending: list[PendingFigure], each: Callable[[PendingFigure, str], Any] | None = None,
+         ) -> dict[int, str]:
     """The SVG of each pending figure, by ``id()`` of its :class:`PendingFigure`.
 
-    Inside :func:`aerorep.parallel.lanes` a forked child draws about half of them (split
-    by their number of axes, which is most of the cost) while this process draws the rest.
+    With ``each``, this process draws them in the order given and calls ``each(figure,
+    svg)`` as each is done (a build sends them to the PDF's process, which draws its pages
+    meanwhile). Without, inside :func:`aerorep.parallel.lanes` a forked child draws about
+    half of them (split by their number of axes, which is most of the cost) while this
+    process draws the rest.
     """
     from aerorep import parallel
 
+    if each is not None:
+        drawn = {}
+        for p in pending:
+            drawn[id(p)] = _svg_text(p.figure)
+            each(p, drawn[id(p)])
+        return drawn
     if not pending:
         return {}
     if not parallel.parallel() or len(pending) < 2:

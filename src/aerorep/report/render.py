@@ -44,14 +44,51 @@ def _environment() -> jinja2.Environment:
     env.tests["table"] = lambda item: isinstance(item, Table)
     env.tests["figure"] = lambda item: isinstance(item, FigureData)
     env.tests["row"] = lambda item: isinstance(item, Row)
+    env.globals["column_widths"] = column_widths
     return env
 
 
-def render_html(context: ReportContext) -> str:
-    """The report as one self-contained HTML document."""
+def render_html(context: ReportContext, *, for_print: bool = False) -> str:
+    """The report as one self-contained HTML document; ``for_print``: the one WeasyPrint
+    makes the PDF of, whose tables have their column widths set (:func:`column_widths`)."""
     env = _environment()
     css = (templates_dir() / "report.css").read_text(encoding="utf-8")
-    return env.get_template("report.html.j2").render(ctx=context, css=css)
+    return env.get_template("report.html.j2").render(ctx=context, css=css, for_print=for_print)
+
+
+#: Characters of table text across the PDF's text width (178 mm at 8.2 pt), and each
+#: cell's padding in characters.
+_PRINT_LINE_CHARACTERS = 112
+_CELL_PADDING_CHARACTERS = 2
+
+
+def column_widths(rows) -> list[float]:
+    """Column widths [% of the table] for the PDF's fixed table layout, from the text of
+    ``rows`` (the header among them), as CSS's automatic layout would share them out: each
+    column at least its longest word, the rest of the line in proportion to how much more
+    its longest cell needs. WeasyPrint's automatic layout measures every cell twice, which
+    took a quarter of the report's layout time; a fixed layout with these widths lays out
+    alike. ``rows`` may be :class:`Row` (label, value, unit, note)."""
+    cells = [(row.label, row.value, row.unit, row.note) if isinstance(row, Row) else row
+             for row in rows]
+    columns = list(zip(*[[str(cell) for cell in row] for row in cells], strict=False))
+    if not columns:
+        return []
+    most = [min(80, max(len(text) for text in column)) for column in columns]
+    least = [max((len(word) for text in column for word in text.split()), default=1)
+             for column in columns]
+    line = max(_PRINT_LINE_CHARACTERS - _CELL_PADDING_CHARACTERS * len(columns), len(columns))
+    if sum(most) <= line:
+        widths = [float(m) for m in most]
+    elif sum(least) >= line:
+        widths = [float(m) for m in least]
+    else:
+        spare = [m - n for m, n in zip(most, least, strict=True)]
+        share = (line - sum(least)) / max(sum(spare), 1)
+        widths = [n + share * s for n, s in zip(least, spare, strict=True)]
+    widths = [max(w, 1.0) + _CELL_PADDING_CHARACTERS for w in widths]
+    total = sum(widths)
+    return [round(100.0 * w / total, 2) for w in widths]
 
 
 _INLINE_SVG = re.compile(r"<svg\b.*?</svg>", re.DOTALL)
@@ -112,27 +149,72 @@ _PLACEHOLDER = re.compile(r'<svg xmlns="http://www.w3.org/2000/svg" viewBox="[^"
 
 
 def render_pdf_in_two_parts(receive) -> bytes:
-    """The report as PDF bytes, laid out while its figures are still being drawn.
+    """The report as PDF bytes, laid out and drawn while its figures are still being drawn.
 
     ``receive()`` gives first the report's HTML with each figure a
-    :func:`figure_placeholder`, then the list of the figures' SVG in placeholder order.
+    :func:`figure_placeholder`, then ``(number, svg)`` for each figure, in any order.
     WeasyPrint lays the pages out from the first (a figure's box depends only on its
-    aspect ratio, which its placeholder has); each placeholder's image is then replaced by
-    its figure and the pages are drawn. The PDF is, byte for byte, the one
-    :func:`render_pdf` makes of the finished HTML (tested), which is what this does
-    instead if the images cannot be replaced (WeasyPrint's layout tree is not public API).
+    aspect ratio, which its placeholder has); it then draws the pages in order, and each
+    placeholder, when its turn comes, waits for its figure and draws it. The PDF is, byte
+    for byte, the one :func:`render_pdf` makes of the finished HTML (tested), which is what
+    this does instead if the placeholders cannot be found in the laid-out pages
+    (WeasyPrint's layout tree is not public API).
     """
     HTML = _weasyprint()
     from weasyprint.text.fonts import FontConfiguration
 
     fonts = FontConfiguration()
     html = receive()
+    count = len(_PLACEHOLDER.findall(html))
     document = HTML(string=pdf_html(html), base_url=str(templates_dir())).render(
         font_config=fonts)
-    svgs = receive()
-    if _put_figures_in(document, svgs, fonts):
+    arriving = _ArrivingFigures(receive, fonts)
+    if _wait_for_figures_in(document, arriving, count):
         return document.write_pdf()
+    svgs = {number: arriving.svg(number) for number in range(count)}
     return render_pdf(_PLACEHOLDER.sub(lambda m: svgs[int(m.group(1))], html))
+
+
+class _ArrivingFigures:
+    """The figures as they come from ``receive()``, as WeasyPrint images."""
+
+    def __init__(self, receive, fonts) -> None:
+        self._receive, self._fonts = receive, fonts
+        self._svgs: dict[int, str] = {}
+        self._images: dict[int, object] = {}
+
+    def svg(self, number: int) -> str:
+        while number not in self._svgs:
+            got, svg = self._receive()
+            self._svgs[int(got)] = svg
+        return self._svgs[number]
+
+    def image(self, number: int):
+        """Figure ``number`` as WeasyPrint reads it in a document of its own; None if it
+        cannot (WeasyPrint would draw nothing for it in the whole document either)."""
+        if number not in self._images:
+            drawn = _weasyprint()(string=pdf_html(f"<p>{self.svg(number)}</p>"),
+                                  base_url=str(templates_dir())).render(font_config=self._fonts)
+            images = [box.replacement for box in _replaced_boxes(drawn)]
+            self._images[number] = images[0] if images else None
+        return self._images[number]
+
+
+class _FigureToCome:
+    """In the laid-out pages, in place of a placeholder image: the same size, and drawn as
+    figure ``number`` once it has arrived (the two methods WeasyPrint asks of an image
+    after layout)."""
+
+    def __init__(self, placeholder, number: int, arriving: _ArrivingFigures) -> None:
+        self._placeholder, self._number, self._arriving = placeholder, number, arriving
+
+    def get_intrinsic_size(self, image_resolution, font_size):
+        return self._placeholder.get_intrinsic_size(image_resolution, font_size)
+
+    def draw(self, stream, concrete_width, concrete_height, style):
+        image = self._arriving.image(self._number)
+        if image is not None:
+            image.draw(stream, concrete_width, concrete_height, style)
 
 
 def _replaced_boxes(document):
@@ -153,23 +235,17 @@ def _placeholder_number(box) -> int | None:
     return int(match.group(1)) if match else None
 
 
-def _put_figures_in(document, svgs: list[str], fonts) -> bool:
-    """Replace each placeholder image of the laid-out ``document`` by its figure, read by
-    WeasyPrint from a document of the figures alone; False (nothing to rely on) when any
-    placeholder is not found or WeasyPrint's internals are not as expected."""
-    HTML = _weasyprint()
+def _wait_for_figures_in(document, arriving: _ArrivingFigures, count: int) -> bool:
+    """Make each placeholder image of the laid-out ``document`` a :class:`_FigureToCome`;
+    False (nothing to rely on) when not every one of the ``count`` placeholders is found
+    or WeasyPrint's internals are not as expected."""
     try:
-        drawn = HTML(string=pdf_html("".join(f"<p>{svg}</p>" for svg in svgs)),
-                     base_url=str(templates_dir())).render(font_config=fonts)
-        images = [box.replacement for box in _replaced_boxes(drawn)]
-        if len(images) != len(svgs):
-            return False
-        replaced = set()
+        found = set()
         for box in _replaced_boxes(document):
             number = _placeholder_number(box)
-            if number is not None and number < len(images):
-                box.replacement = images[number]
-                replaced.add(number)
-        return replaced == set(range(len(svgs)))
+            if number is not None and number < count:
+                box.replacement = _FigureToCome(box.replacement, number, arriving)
+                found.add(number)
+        return found == set(range(count))
     except (AttributeError, ImportError, TypeError, ValueError):  # internals changed
         return False
