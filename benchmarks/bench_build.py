@@ -44,24 +44,26 @@ def one_run(vehicle_file: Path, out: Path, jobs: int | None) -> list[tuple[str, 
 
     stage("import aerorep")
     import aerorep
-    from aerorep import build
-    from aerorep.build import build_report
-
-    # The build has no messages of its own for these two steps: mark them too.
-    def marked(name, step):
-        def wrapper(*args, **kwargs):
-            stage(name)
-            return step(*args, **kwargs)
-        return wrapper
-
-    build.data_files = marked("data files (coefficients.csv, drag.csv, ...)", build.data_files)
-    build.write_folder_atomically = marked("writing the report folder",
-                                           build.write_folder_atomically)
     from aerorep import parallel
-    from aerorep.build import pdf_renderer
+    from aerorep.report.pdf import pdf_renderer
 
-    # as `aerorep build` does: WeasyPrint starts loading before the vehicle file is read
+    # as `aerorep build` does: the PDF's process is forked (and loads WeasyPrint) before the
+    # rest of aerorep is imported and the vehicle file is read
     with parallel.lanes(jobs), pdf_renderer(True) as pdf:
+        from aerorep import build
+        from aerorep.build import build_report
+
+        # The build has no messages of its own for these two steps: mark them too.
+        def marked(name, step):
+            def wrapper(*args, **kwargs):
+                stage(name)
+                return step(*args, **kwargs)
+            return wrapper
+
+        build.data_files = marked("data files (coefficients.csv, drag.csv, ...)",
+                                  build.data_files)
+        build.write_folder_atomically = marked("writing the report folder",
+                                               build.write_folder_atomically)
         stage("load and check the vehicle file")
         vehicle = aerorep.load_vehicle(vehicle_file)
         build_report(vehicle, out, pdf=pdf, progress=stage, jobs=jobs)

@@ -91,7 +91,7 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
         replaced only if it is empty or holds an earlier aerorep report.
     pdf : bool or renderer
         Also render ``report.pdf`` (needs WeasyPrint's system libraries); or a renderer
-        from :func:`pdf_renderer`, started earlier.
+        from :func:`aerorep.report.pdf.pdf_renderer`, started earlier.
     progress : callable, optional
         Called with a short message before each long step.
     timestamp : datetime, optional
@@ -140,24 +140,12 @@ def build_report(vehicle: Vehicle, out: str | Path | None = None, *, pdf: bool =
                                  dispersion=dispersion)
 
 
-@contextlib.contextmanager
-def pdf_renderer(pdf: bool = True):
-    """The PDF renderer of a build, with WeasyPrint's import started now (in a second
-    process inside :func:`aerorep.parallel.lanes`, :func:`aerorep.parallel.waiting_for_input`);
-    None when ``pdf`` is false. ``aerorep build`` starts it before reading the vehicle file
-    and hands it to :func:`build_report` as ``pdf``."""
-    if not pdf:
-        yield None
-        return
-    from aerorep.report.render import prepare_pdf, render_pdf_in_two_parts
-
-    with parallel.waiting_for_input(render_pdf_in_two_parts, prepare=prepare_pdf) as step:
-        yield step
-
-
 def _renderer(pdf):
-    """``pdf`` as a context: a started :func:`pdf_renderer` is used as it is."""
+    """``pdf`` as a context: a started :func:`~aerorep.report.pdf.pdf_renderer` is used as
+    it is."""
     if isinstance(pdf, bool) or pdf is None:
+        from aerorep.report.pdf import pdf_renderer
+
         return pdf_renderer(bool(pdf))
     return contextlib.nullcontext(pdf)
 
@@ -175,7 +163,8 @@ def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocke
         undrawn_context,
         with_figures,
     )
-    from aerorep.report.render import figure_placeholder, render_html
+    from aerorep.report.pdf import figure_placeholder
+    from aerorep.report.render import render_html
 
     context, pending = undrawn_context(results, timestamp=timestamp, openrocket=openrocket,
                                        stack=stack, dispersion=dispersion)

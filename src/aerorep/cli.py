@@ -56,11 +56,14 @@ def _cmd_check(args) -> int:
 
 def _cmd_build(args) -> int:
     from aerorep import parallel
-    from aerorep.build import build_report, pdf_renderer
+    from aerorep.report.pdf import pdf_renderer
 
     say = _progress(args.quiet)
-    # WeasyPrint loads in a second process while the vehicle file is read and computed
+    # WeasyPrint loads in a second process, forked before the rest of aerorep is imported,
+    # while the vehicle file is read and computed
     with parallel.lanes(args.jobs), pdf_renderer(not args.no_pdf) as pdf:
+        from aerorep.build import build_report
+
         say(f"reading {args.vehicle}")
         vehicle, imported = _load(args.vehicle, args.motor_dir, with_import=True)
         out = build_report(vehicle, args.output, pdf=pdf if pdf is not None else False,

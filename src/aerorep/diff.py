@@ -395,7 +395,8 @@ def build_diff_context(diff: VehicleDiff) -> DiffContext:
 
 
 def render_diff_html(diff: VehicleDiff) -> str:
-    from aerorep.report.render import _environment, templates_dir
+    from aerorep.report import templates_dir
+    from aerorep.report.render import _environment
 
     css = (templates_dir() / "report.css").read_text(encoding="utf-8")
     return _environment().get_template("diff.html.j2").render(ctx=build_diff_context(diff),
@@ -432,7 +433,7 @@ def write_diff_report(old_path: str | Path, new_path: str | Path, out: str | Pat
     from dataclasses import replace
 
     from aerorep.build import _check_destination, write_folder_atomically
-    from aerorep.report.render import render_pdf
+    from aerorep.report.pdf import render_pdf
 
     say = progress or (lambda message: None)
     out = Path(out) if out is not None else default_output_dir(Path(old_path), Path(new_path))

@@ -12,7 +12,7 @@ from pypdf import PdfReader
 
 import aerorep
 from aerorep.build import build_report
-from aerorep.report import figures, render
+from aerorep.report import figures, pdf, render
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -38,44 +38,44 @@ def pending():
 
 
 def _two_parts(pending):
-    layout = _document(render.figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending))
+    layout = _document(pdf.figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending))
     svgs = [figures._svg_text(p.figure) for p in pending]
     parts = iter([layout] + [(k, svgs[k]) for k in (2, 0, 1)])  # in any order
-    return render.render_pdf_in_two_parts(lambda: next(parts)), _document(svgs)
+    return pdf.render_pdf_in_two_parts(lambda: next(parts)), _document(svgs)
 
 
 def test_a_placeholder_has_the_aspect_ratio_of_its_figure(pending):
     for k, p in enumerate(pending):
         svg = figures._svg_text(p.figure)
         box = svg[svg.index('viewBox="') + 9:].split('"')[0]
-        assert f'viewBox="{box}"' in render.figure_placeholder(k, *p.size_pt)
+        assert f'viewBox="{box}"' in pdf.figure_placeholder(k, *p.size_pt)
 
 
 def test_the_pdf_laid_out_before_its_figures_is_the_pdf_of_the_finished_html(pending,
                                                                             monkeypatch):
     replaced = []
-    put = render._wait_for_figures_in
-    monkeypatch.setattr(render, "_wait_for_figures_in", lambda *a: replaced.append(put(*a)) or
+    put = pdf._wait_for_figures_in
+    monkeypatch.setattr(pdf, "_wait_for_figures_in", lambda *a: replaced.append(put(*a)) or
                         replaced[-1])
-    pdf, finished = _two_parts(pending)
+    made, finished = _two_parts(pending)
     assert replaced == [True]  # the figures went into the laid-out pages
-    assert pdf == render.render_pdf(finished)
-    text = "\n".join(page.extract_text() for page in PdfReader(io.BytesIO(pdf)).pages)
+    assert made == pdf.render_pdf(finished)
+    text = "\n".join(page.extract_text() for page in PdfReader(io.BytesIO(made)).pages)
     for label in ("first axis label", "second axis label", "third axis label"):
         assert label in text
 
 
 def test_when_the_figures_cannot_be_put_in_the_pages_the_finished_html_is_rendered(
         pending, monkeypatch):
-    monkeypatch.setattr(render, "_wait_for_figures_in", lambda *a: False)
-    pdf, finished = _two_parts(pending)
-    assert pdf == render.render_pdf(finished)
+    monkeypatch.setattr(pdf, "_wait_for_figures_in", lambda *a: False)
+    made, finished = _two_parts(pending)
+    assert made == pdf.render_pdf(finished)
 
 
 def test_a_report_build_puts_every_figure_in_the_laid_out_pages(tmp_path, monkeypatch):
     replaced = []
-    put = render._wait_for_figures_in
-    monkeypatch.setattr(render, "_wait_for_figures_in", lambda *a: replaced.append(put(*a)) or
+    put = pdf._wait_for_figures_in
+    monkeypatch.setattr(pdf, "_wait_for_figures_in", lambda *a: replaced.append(put(*a)) or
                         replaced[-1])
     vehicle = aerorep.load_vehicle(ROOT / "vehicles" / "model_rocket.yaml")
     folder = build_report(vehicle, tmp_path / "out", jobs=1)

@@ -125,7 +125,7 @@ def test_failed_build_keeps_the_previous_report(tmp_path, monkeypatch):
     def broken(*_args, **_kwargs):
         raise AerorepError("PDF renderer broke")
 
-    monkeypatch.setattr("aerorep.report.render.render_pdf_in_two_parts", broken)
+    monkeypatch.setattr("aerorep.report.pdf.render_pdf_in_two_parts", broken)
     with pytest.raises(AerorepError):
         build_report(vehicle, tmp_path / "out", pdf=True)
     assert (folder / "index.html").read_bytes() == before

@@ -398,7 +398,7 @@ def run_validation(out_dir: str | Path | None = None, *, pdf: bool = True,
 
     from aerorep.build import _check_destination, write_folder_atomically
     from aerorep.report.context import build_timestamp
-    from aerorep.report.render import render_pdf
+    from aerorep.report.pdf import render_pdf
 
     say = progress or (lambda message: None)
     out = Path(out_dir) if out_dir is not None else DEFAULT_OUTPUT
@@ -676,7 +676,8 @@ def build_validation_context(outcome: ValidationOutcome, generated: str) -> Vali
 
 def render_validation_html(outcome: ValidationOutcome, generated: str) -> str:
     """The validation report as one self-contained HTML document."""
-    from aerorep.report.render import _environment, templates_dir
+    from aerorep.report import templates_dir
+    from aerorep.report.render import _environment
 
     ctx = build_validation_context(outcome, generated)
     css = (templates_dir() / "report.css").read_text(encoding="utf-8")
