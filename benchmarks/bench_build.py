@@ -6,9 +6,14 @@ Python process, as a user's ``aerorep build`` is, so the imports (numpy, matplot
 WeasyPrint, ...) are counted. Inside it the build's progress callback marks the stages;
 a stage's time runs from its message to the next one; the data files and the writing of
 the folder, which have no message of their own, are marked by wrapping the two functions.
-The build runs in up to 2 processes as ``aerorep build`` does (aerorep.parallel: WeasyPrint's
-import, the drag-loss studies, the dispersed flights and half the figures in a second
-process); ``--jobs 1`` measures the one-process build.
+The build runs in up to 2 processes as ``aerorep build`` does (aerorep.parallel): the
+PDF's process is forked first and loads WeasyPrint while aerorep is imported; the drag-loss
+studies and the dispersed flights run beside the flight; the PDF is laid out while the
+figures are drawn and each page is drawn as its figures arrive. ``--jobs 1`` measures the
+one-process build.
+The machine's speed varies by a third from hour to hour (other virtual machines on the
+host), so a speed gauge is printed beside the times: a pure-Python loop of 2e7 additions
+(lower is faster); compare builds run at similar gauges.
 Prints each stage and the total, median of 3 runs; nothing is asserted.
 Run: python benchmarks/bench_build.py [VEHICLE.yaml] [--runs N] [--jobs N]
 """
@@ -72,6 +77,15 @@ def one_run(vehicle_file: Path, out: Path, jobs: int | None) -> list[tuple[str, 
     return stages
 
 
+def speed_gauge() -> float:
+    """Seconds for a pure-Python loop of 2e7 additions (one core): the machine's speed."""
+    start = time.perf_counter()
+    total = 0
+    for i in range(20_000_000):
+        total += i
+    return time.perf_counter() - start
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("vehicle", nargs="?", type=Path, default=DEFAULT)
@@ -86,6 +100,7 @@ def main() -> None:
 
     runs: list[list[tuple[str, float]]] = []
     walls: list[float] = []
+    gauges = [speed_gauge()]
     with tempfile.TemporaryDirectory(prefix="bench-build-") as tmp:
         for i in range(args.runs):
             start = time.perf_counter()
@@ -96,6 +111,7 @@ def main() -> None:
             walls.append(time.perf_counter() - start)
             runs.append([tuple(s) for s in json.loads(done.stdout.splitlines()[-1])])
             files = sorted(p.name for p in (Path(tmp) / f"run{i}").iterdir())
+    gauges.append(speed_gauge())
     names = [name for name, _ in runs[0]]
     from aerorep import parallel
 
@@ -117,6 +133,8 @@ def main() -> None:
           f"   (target {TARGET_S:.0f} s: {'met' if wall < TARGET_S else 'NOT met'},"
           f" {wall / TARGET_S:.2f} of it)")
     print(f"  files written: {', '.join(files)}")
+    print(f"  speed gauge before and after: {gauges[0]:.2f} s, {gauges[1]:.2f} s "
+          "(a pure-Python loop: lower is a faster machine)")
 
 
 if __name__ == "__main__":
