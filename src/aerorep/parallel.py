@@ -239,6 +239,7 @@ class _Forked:
 
 
 _parent_fds: set[int] = set()  # the parent's write ends of the waiting steps' data pipes
+_PIPE_BYTES = 1 << 20  # a waiting step's data pipe, where Linux allows it
 
 
 def in_background(fn: Callable[..., Any], *args, **kwargs):
@@ -294,19 +295,28 @@ class _Waiting:
 
 class _WaitingForked:
     """:class:`_Waiting` in a forked child: ``prepare()`` runs there at once while the
-    parent goes on; each ``send(data)`` goes to the child through a second pipe, as a
-    length and a pickle (children forked later may hold copies of its write end, so the
-    pipe's end of file does not mark the end of the data), and the child's ``fn`` starts
-    on the first while the parent prepares the next."""
+    parent goes on; each ``send(data)`` goes to the child through a second pipe as a
+    length and a pickle (several messages share the pipe), and the child's ``fn`` starts
+    on the first while the parent makes the next. The pipe is enlarged where Linux allows
+    (to 1 MiB), so that sends that do not block hand over a report's figures whole while
+    the child is busy."""
 
     def __init__(self, fn: Callable[[Callable[[], Any]], Any],
                  prepare: Callable[[], Any] | None) -> None:
         data_read, data_write = os.pipe()
+        with contextlib.suppress(ImportError, AttributeError, OSError):  # Linux, to its limit
+            import fcntl
+
+            fcntl.fcntl(data_write, fcntl.F_SETPIPE_SZ, _PIPE_BYTES)
 
         def step():
             os.close(data_write)  # the child's copy: the parent's goes with result() or close()
             if prepare is not None:
-                prepare()
+                try:
+                    prepare()
+                except BaseException:
+                    os.close(data_read)  # the parent's sends fail at once, not wait on us
+                    raise
             with os.fdopen(data_read, "rb") as pipe:
 
                 def receive():
@@ -374,14 +384,13 @@ class _WaitingForked:
         return self._child.result()
 
     def close(self) -> None:
-        """Stop a child whose result was not asked for (the build failed first: it may wait
-        for data that will not come), and reap it."""
+        """Stop a child whose result was not had (the build failed first, or was
+        interrupted while waiting: it may wait for data that will not come), and reap it."""
         if os.getpid() != self._child._owner:
             return
+        self._asked = True
         self._close_data()
-        if not self._asked:
-            self._asked = True
-            self._child.stop()
+        self._child.stop()  # nothing to do once its result has been read
 
 
 @contextlib.contextmanager

@@ -52,3 +52,18 @@ def test_simplified_svg_keeps_what_is_drawn_and_drops_only_what_is_not():
     assert "a &amp; &lt;b&gt;" in svg
     assert svg.count("<path") == raw.count("<path") and svg.count("<use") == raw.count("<use")
     assert "<g>" not in svg
+
+
+def test_simplified_svg_keeps_what_it_does_not_know_as_it_is():
+    font = ('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><text x="1" y="2" '
+            'style="font: 8.5px \'DejaVu Sans\'; text-anchor: middle">a</text></svg>')
+    out = figures.simplified_svg(font)  # matplotlib before 3.10 writes the font shorthand
+    assert 'text-anchor="middle"' in out and "style=\"font: 8.5px 'DejaVu Sans'\"" in out
+    for svg in ('<svg xmlns="http://www.w3.org/2000/svg"><text>nose\x01cone</text></svg>',  # not XML
+                '<svg xmlns="http://www.w3.org/2000/svg"><defs><style>text{fill:red}</style>'
+                '</defs><text>t</text></svg>',  # a style rule of its own
+                '<svg xmlns="http://www.w3.org/2000/svg" xmlns:q="urn:q"><q:x/></svg>'):
+        assert figures.simplified_svg(svg) == svg
+    spaced = figures.simplified_svg('<svg xmlns="http://www.w3.org/2000/svg"><text '
+                                    'xml:space="preserve"> a  b </text></svg>')
+    assert 'xml:space="preserve"' in spaced and "> a  b </text>" in spaced

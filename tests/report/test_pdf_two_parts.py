@@ -72,6 +72,17 @@ def test_when_the_figures_cannot_be_put_in_the_pages_the_finished_html_is_render
     assert made == pdf.render_pdf(finished)
 
 
+def test_a_figure_not_of_its_placeholders_size_gives_the_pdf_of_the_finished_html(pending):
+    layout = _document(pdf.figure_placeholder(k, *p.size_pt) for k, p in enumerate(pending))
+    svgs = [figures._svg_text(p.figure) for p in pending]
+    # as with a user's savefig.bbox: tight: the drawn figure is not the size laid out for it
+    svgs[1] = svgs[1].replace('viewBox="0 0 482.4 158.4"', 'viewBox="0 0 490.8 150.2"', 1)
+    assert 'viewBox="0 0 490.8 150.2"' in svgs[1]
+    parts = iter([layout] + list(enumerate(svgs)))
+    made = pdf.render_pdf_in_two_parts(lambda: next(parts))
+    assert made == pdf.render_pdf(_document(svgs))
+
+
 def test_a_report_build_puts_every_figure_in_the_laid_out_pages(tmp_path, monkeypatch):
     replaced = []
     put = pdf._wait_for_figures_in
@@ -99,6 +110,10 @@ def test_print_column_widths_share_the_line_as_automatic_layout_would():
     chars = [w / 100.0 * render._PRINT_LINE_CHARACTERS for w in wide]
     assert chars[0] >= len("component") and chars[2] >= len("0.0453")
     assert wide[1] > 60
+    ragged = render.column_widths([header, ("body", "flat plate")])  # a short row
+    assert len(ragged) == 3
+    word = "x" * 120  # a word longer than the longest cell allowed for
+    assert render.column_widths([("a", word), ("b", "c")])[1] > 90
     rows = render.column_widths([Row("Apogee", "80277", "m above the site", "max Mach 4.65")])
     assert len(rows) == 4 and abs(sum(rows) - 100.0) < 0.05
     assert render.column_widths([]) == []

@@ -209,6 +209,20 @@ def test_a_waiting_step_asking_for_more_than_was_sent_is_an_internal_error(jobs)
 
 
 @needs_fork
+def test_a_waiting_steps_pipe_holds_a_reports_figures_where_linux_allows():
+    fcntl = pytest.importorskip("fcntl")
+    if not hasattr(fcntl, "F_GETPIPE_SZ"):
+        pytest.skip("pipe sizes are set only on Linux")
+    with parallel.lanes(2), parallel.waiting_for_input(lambda receive: receive()) as step:
+        size = fcntl.fcntl(step._data_write, fcntl.F_GETPIPE_SZ)
+        step.send(None)
+        assert step.result() is None
+    with open("/proc/sys/fs/pipe-max-size") as f:
+        limit = int(f.read())
+    assert size >= min(parallel._PIPE_BYTES, limit) > 65536  # a report's figures: ~0.5 MB
+
+
+@needs_fork
 def test_a_waiting_step_given_up_on_halfway_is_stopped_not_waited_for():
     with pytest.raises(KeyError), parallel.lanes(2), parallel.waiting_for_input(
             lambda receive: [receive(), receive()]) as step:
@@ -296,7 +310,7 @@ def test_a_send_that_does_not_block_returns_while_the_child_is_busy_not_reading(
 
     with parallel.lanes(2), parallel.waiting_for_input(step_fn) as step:
         step.send("layout")
-        step.send("x" * 1_000_000, block=False)  # more than a pipe holds: the rest waits here
+        step.send("x" * 3_000_000, block=False)  # more than a pipe holds: the rest waits here
         step.send("last", block=False)
         go.write_text("")  # reached only if the sends did not wait for the busy child
-        assert step.result() == ("layout", True, 1_000_000, "last")
+        assert step.result() == ("layout", True, 3_000_000, "last")

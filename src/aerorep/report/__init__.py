@@ -13,5 +13,3 @@ def templates_dir() -> Path:
             return candidate
     raise AerorepError("the report templates are missing from this installation "
                        f"(looked in {here / 'templates'} and {here.parent.parent / 'templates'})")
-
-

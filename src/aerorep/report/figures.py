@@ -11,9 +11,9 @@ import io
 import math
 import re
 import xml.etree.ElementTree as ET
-from xml.sax.saxutils import escape
 from collections.abc import Callable, Iterator
 from typing import Any
+from xml.sax.saxutils import escape, quoteattr
 
 import matplotlib as mpl
 import numpy as np
@@ -26,6 +26,8 @@ from matplotlib.ticker import Formatter
 STYLE = {
     "svg.fonttype": "none",  # text stays text: smaller, searchable, same fonts as the page
     "svg.hashsalt": "aerorep",  # stable ids, so the same inputs give the same SVG
+    "savefig.bbox": "standard",  # the figure's own size, whatever a user's matplotlibrc says:
+    # the PDF is laid out with a placeholder of that size (aerorep.report.pdf)
     "font.size": 8.5,
     "axes.titlesize": 9,
     "axes.labelsize": 8.5,
@@ -184,34 +186,67 @@ def _svg_text(fig: Figure) -> str:
 
 _SVG = "{http://www.w3.org/2000/svg}"
 _XLINK = "{http://www.w3.org/1999/xlink}"
+_XML = "{http://www.w3.org/XML/1998/namespace}"
+
+
+#: matplotlib's one style rule, which :func:`simplified_svg` sets on the root instead.
+_MATPLOTLIB_RULE = re.compile(r"\s*\*\s*\{\s*stroke-linejoin:\s*round;\s*stroke-linecap:\s*butt\s*\}\s*")
+
+#: ``style`` properties written as presentation attributes (SVG 1.1's, those matplotlib
+#: writes); any other (say, the ``font`` shorthand of matplotlib before 3.10) stays in
+#: ``style``.
+_PRESENTATION = frozenset({
+    "clip-path", "clip-rule", "color", "dominant-baseline", "fill", "fill-opacity",
+    "fill-rule", "font-family", "font-size", "font-style", "font-weight", "opacity",
+    "stroke", "stroke-dasharray", "stroke-dashoffset", "stroke-linecap", "stroke-linejoin",
+    "stroke-miterlimit", "stroke-opacity", "stroke-width", "text-anchor", "visibility"})
+
+
+class _AsItIs(Exception):
+    """The SVG has something :func:`simplified_svg` does not know: it is kept as it is."""
 
 
 def simplified_svg(svg: str) -> str:
     """matplotlib's SVG drawn the same with fewer, plainer nodes: without its metadata and
     its one style rule (``*{stroke-linejoin: round; stroke-linecap: butt}``, set on the root
     instead, where both are inherited), without the ids nothing refers to (which repeat
-    from one figure to the next on the page), with each ``style`` as presentation
-    attributes, and without the ``<g>`` that only group. WeasyPrint draws the result in
-    about a third less time (it runs a CSS parse for every ``style`` and a cascade for every
-    node); a browser draws it alike."""
-    root = ET.fromstring(svg)
-    referenced = set(re.findall(r'(?:href="#|url\(#)([^")]+)', svg))
-    _simplify(root, referenced)
-    root.set("stroke-linejoin", "round")
-    root.set("stroke-linecap", "butt")
-    out: list[str] = []
-    _write(root, out, namespaces=f' xmlns="{_SVG[1:-1]}" xmlns:xlink="{_XLINK[1:-1]}"')
+    from one figure to the next on the page), with the ``style`` properties that are
+    presentation attributes as attributes, and without the ``<g>`` that only group.
+    WeasyPrint draws the result 10 to 15 % faster (it runs a CSS parse for every ``style``
+    and a cascade for every node) to the same pixels (tested); a browser draws it alike.
+    An SVG with anything else (another style rule, another namespace, text that is not
+    XML) is returned as it is."""
+    try:
+        root = ET.fromstring(svg)
+        referenced = set(re.findall(r'(?:href="#|url\(#)([^")]+)', svg))
+        _simplify(root, referenced)
+        root.set("stroke-linejoin", "round")
+        root.set("stroke-linecap", "butt")
+        out: list[str] = []
+        _write(root, out, namespaces=f' xmlns="{_SVG[1:-1]}" xmlns:xlink="{_XLINK[1:-1]}"')
+    except (ET.ParseError, _AsItIs):
+        return svg
     return "".join(out)
+
+
+def _name(name: str) -> str:
+    """An element's or attribute's name as written: the SVG namespace implied, xlink's and
+    xml's as their prefixes."""
+    if not name.startswith("{"):
+        return name
+    for uri, prefix in ((_SVG, ""), (_XLINK, "xlink:"), (_XML, "xml:")):
+        if name.startswith(uri):
+            return prefix + name[len(uri):]
+    raise _AsItIs(name)
 
 
 def _write(element: ET.Element, out: list[str], namespaces: str = "") -> None:
     """``element`` as SVG text, with the two namespaces matplotlib uses as its prefixes
     (not ElementTree's serializer, whose prefixes are process-wide state that other
     libraries change)."""
-    tag = element.tag.removeprefix(_SVG)
+    tag = _name(element.tag)
     attributes = "".join(
-        f' {name.replace(_XLINK, "xlink:")}="{escape(value, {chr(34): "&quot;"})}"'
-        for name, value in element.attrib.items())
+        f' {_name(name)}={quoteattr(value)}' for name, value in element.attrib.items())
     out.append(f"<{tag}{namespaces}{attributes}")
     if element.text or len(element):
         out.append(">" + escape(element.text or ""))
@@ -228,7 +263,11 @@ def _simplify(element: ET.Element, referenced: set[str]) -> None:
     in_text = element.tag.removeprefix(_SVG) == "text"
     for child in element:
         tag = child.tag.removeprefix(_SVG)
-        if tag in ("metadata", "style"):
+        if tag == "metadata":
+            continue
+        if tag == "style":
+            if not _MATPLOTLIB_RULE.fullmatch(child.text or ""):
+                raise _AsItIs("a style rule other than matplotlib's")
             continue
         _simplify(child, referenced)
         if not in_text:
@@ -239,10 +278,15 @@ def _simplify(element: ET.Element, referenced: set[str]) -> None:
             del child.attrib["id"]
         style = child.attrib.pop("style", None)
         if style:
+            kept = []
             for declaration in style.split(";"):
                 name, colon, value = declaration.partition(":")
-                if colon:
+                if colon and name.strip() in _PRESENTATION and name.strip() not in child.attrib:
                     child.set(name.strip(), value.strip())
+                elif declaration.strip():
+                    kept.append(declaration.strip())
+            if kept:
+                child.set("style", "; ".join(kept))
         if tag == "g" and not child.attrib:
             children.extend(child)  # a group that only groups: its children in its place
         else:

@@ -85,8 +85,14 @@ def figure_placeholder(number: int, width_pt: float, height_pt: float) -> str:
             f'{_viewbox_number(height_pt)}" data-aerorep-figure="{int(number)}"></svg>')
 
 
-_PLACEHOLDER = re.compile(r'<svg xmlns="http://www.w3.org/2000/svg" viewBox="[^"]*" '
-                          r'data-aerorep-figure="(\d+)"></svg>')
+_PLACEHOLDER = re.compile(r'<svg xmlns="http://www.w3.org/2000/svg" viewBox="(?P<box>[^"]*)" '
+                          r'data-aerorep-figure="(?P<number>\d+)"></svg>')
+_VIEWBOX = re.compile(r'<svg\b[^>]*?\bviewBox="([^"]*)"')
+
+
+class _NotTheSameSize(Exception):
+    """A figure arrived with another size than its placeholder's (a user's matplotlib
+    settings, say): the pages laid out for it are not right."""
 
 
 def render_pdf_in_two_parts(receive) -> bytes:
@@ -97,23 +103,27 @@ def render_pdf_in_two_parts(receive) -> bytes:
     WeasyPrint lays the pages out from the first (a figure's box depends only on its
     aspect ratio, which its placeholder has); it then draws the pages in order, and each
     placeholder, when its turn comes, waits for its figure and draws it. The PDF is, byte
-    for byte, the one :func:`render_pdf` makes of the finished HTML (tested), which is what
-    this does instead if the placeholders cannot be found in the laid-out pages
-    (WeasyPrint's layout tree is not public API).
+    for byte, the one :func:`render_pdf` makes of the same HTML with the figures in place
+    of the placeholders (tested), which is what this does instead if the placeholders
+    cannot be found in the laid-out pages (WeasyPrint's layout tree is not public API) or
+    a figure does not have its placeholder's size.
     """
     HTML = _weasyprint()
     from weasyprint.text.fonts import FontConfiguration
 
     fonts = FontConfiguration()
     html = receive()
-    count = len(_PLACEHOLDER.findall(html))
+    sizes = {int(m["number"]): m["box"] for m in _PLACEHOLDER.finditer(html)}
     document = HTML(string=pdf_html(html), base_url=str(templates_dir())).render(
         font_config=fonts)
     arriving = _ArrivingFigures(receive, fonts)
-    if _wait_for_figures_in(document, arriving, count):
-        return document.write_pdf()
-    svgs = {number: arriving.svg(number) for number in range(count)}
-    return render_pdf(_PLACEHOLDER.sub(lambda m: svgs[int(m.group(1))], html))
+    if _wait_for_figures_in(document, arriving, sizes):
+        try:
+            return document.write_pdf()
+        except _NotTheSameSize:
+            pass
+    svgs = {number: arriving.svg(number) for number in sizes}
+    return render_pdf(_PLACEHOLDER.sub(lambda m: svgs[int(m["number"])], html))
 
 
 class _ArrivingFigures:
@@ -146,13 +156,18 @@ class _FigureToCome:
     figure ``number`` once it has arrived (the two methods WeasyPrint asks of an image
     after layout)."""
 
-    def __init__(self, placeholder, number: int, arriving: _ArrivingFigures) -> None:
+    def __init__(self, placeholder, number: int, viewbox: str,
+                 arriving: _ArrivingFigures) -> None:
         self._placeholder, self._number, self._arriving = placeholder, number, arriving
+        self._viewbox = viewbox
 
     def get_intrinsic_size(self, image_resolution, font_size):
         return self._placeholder.get_intrinsic_size(image_resolution, font_size)
 
     def draw(self, stream, concrete_width, concrete_height, style):
+        box = _VIEWBOX.search(self._arriving.svg(self._number))
+        if box is None or box.group(1) != self._viewbox:
+            raise _NotTheSameSize(self._number)
         image = self._arriving.image(self._number)
         if image is not None:
             image.draw(stream, concrete_width, concrete_height, style)
@@ -173,20 +188,21 @@ def _placeholder_number(box) -> int | None:
     if not src or not src.startswith(prefix) or len(src) > 1000:
         return None  # not a placeholder (they are short)
     match = _PLACEHOLDER.fullmatch(base64.b64decode(src[len(prefix):]).decode("utf-8"))
-    return int(match.group(1)) if match else None
+    return int(match["number"]) if match else None
 
 
-def _wait_for_figures_in(document, arriving: _ArrivingFigures, count: int) -> bool:
+def _wait_for_figures_in(document, arriving: _ArrivingFigures, sizes: dict[int, str]) -> bool:
     """Make each placeholder image of the laid-out ``document`` a :class:`_FigureToCome`;
-    False (nothing to rely on) when not every one of the ``count`` placeholders is found
-    or WeasyPrint's internals are not as expected."""
+    False (nothing to rely on) when not every placeholder of ``sizes`` (number: viewBox)
+    is found or WeasyPrint's internals are not as expected."""
     try:
         found = set()
         for box in _replaced_boxes(document):
             number = _placeholder_number(box)
-            if number is not None and number < count:
-                box.replacement = _FigureToCome(box.replacement, number, arriving)
+            if number in sizes:
+                box.replacement = _FigureToCome(box.replacement, number, sizes[number],
+                                                arriving)
                 found.add(number)
-        return found == set(range(count))
+        return found == set(sizes)
     except (AttributeError, ImportError, TypeError, ValueError):  # internals changed
         return False

@@ -8,6 +8,7 @@ PDF is made from the same HTML (:mod:`aerorep.report.pdf`) with the print rules
 
 from __future__ import annotations
 
+import itertools
 from functools import lru_cache
 
 import jinja2
@@ -57,12 +58,14 @@ def column_widths(rows) -> list[float]:
     alike. ``rows`` may be :class:`Row` (label, value, unit, note)."""
     cells = [(row.label, row.value, row.unit, row.note) if isinstance(row, Row) else row
              for row in rows]
-    columns = list(zip(*[[str(cell) for cell in row] for row in cells], strict=False))
+    columns = list(itertools.zip_longest(*[[str(cell) for cell in row] for row in cells],
+                                         fillvalue=""))
     if not columns:
         return []
-    most = [min(80, max(len(text) for text in column)) for column in columns]
     least = [max((len(word) for text in column for word in text.split()), default=1)
              for column in columns]
+    most = [max(n, min(80, max(len(text) for text in column)))
+            for n, column in zip(least, columns, strict=True)]
     line = max(_PRINT_LINE_CHARACTERS - _CELL_PADDING_CHARACTERS * len(columns), len(columns))
     if sum(most) <= line:
         widths = [float(m) for m in most]
