@@ -130,8 +130,8 @@ def main() -> None:
     wall = statistics.median(walls)
     print(f"  {'total inside Python':<{width}}  {total:6.2f} s")
     print(f"  {'wall, with interpreter start':<{width}}  {wall:6.2f} s"
-          f"   (target {TARGET_S:.0f} s: {'met' if wall < TARGET_S else 'NOT met'},"
-          f" {wall / TARGET_S:.2f} of it)")
+          f"   (runs: {', '.join(f'{t:.2f}' for t in walls)}; target {TARGET_S:.0f} s: "
+          f"{'met' if wall < TARGET_S else 'NOT met'}, {wall / TARGET_S:.2f} of it)")
     print(f"  files written: {', '.join(files)}")
     print(f"  speed gauge before and after: {gauges[0]:.2f} s, {gauges[1]:.2f} s "
           "(a pure-Python loop: lower is a faster machine)")
