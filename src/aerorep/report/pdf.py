@@ -21,10 +21,11 @@ from aerorep.report import templates_dir
 
 @contextlib.contextmanager
 def pdf_renderer(pdf: bool = True):
-    """The PDF renderer of a build, with WeasyPrint's import started now (in a second
-    process inside :func:`aerorep.parallel.lanes`, :func:`aerorep.parallel.waiting_for_input`);
-    None when ``pdf`` is false. ``aerorep build`` starts it before reading the vehicle file
-    and hands it to :func:`build_report` as ``pdf``."""
+    """The PDF renderer of a build (:func:`render_pdf_in_two_parts`), with WeasyPrint's
+    import started now: in a second process inside :func:`aerorep.parallel.lanes`
+    (:func:`aerorep.parallel.waiting_for_input`), else when the PDF is made. None when
+    ``pdf`` is false. ``aerorep build`` starts it before it imports the rest of aerorep and
+    hands it to :func:`aerorep.build.build_report` as ``pdf``."""
     if not pdf:
         yield None
         return
@@ -49,8 +50,8 @@ def pdf_html(html: str) -> str:
 
 
 def prepare_pdf() -> None:
-    """Import WeasyPrint and let it find its fonts (about 1.5 s, the first time in a
-    process): a build does this in a second process while it computes."""
+    """Import WeasyPrint and let it find its fonts (about 0.4 s, the first time in a
+    process): a build does this in the PDF's process while aerorep is imported."""
     _weasyprint()(string="<p>aerorep</p>").render()
 
 
