@@ -162,6 +162,10 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
     if path.suffix.lower() != ".ork":
         from aerorep.io.stages_yaml import is_multistage, load_stack
 
+        if motor_dirs:
+            print(f"aerorep: {path.name}: warning: --motor-dir is ignored: it is for OpenRocket "
+                  ".ork designs; a vehicle file names its motor with motor.thrust_curve or "
+                  "motor.motor_folder", file=sys.stderr)
         vehicle = load_stack(path) if is_multistage(path) else load_vehicle(path)
         return (vehicle, None) if with_import else vehicle
     import re
@@ -351,9 +355,9 @@ def _text(data: dict, indent: str = "") -> str:
 
 
 def _cmd_motor(args) -> int:
-    from aerorep.io.eng import read_eng
+    from aerorep.io.motor_file import read_motor_file
 
-    motor = read_eng(args.file, designation=args.designation)
+    motor = read_motor_file(args.file, designation=args.designation)
     info = {
         "designation": motor.designation,
         "manufacturer": motor.manufacturer,
@@ -497,7 +501,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_study)
 
     p = sub.add_parser("motor", parents=[common],
-                       help="read a RASP .eng motor file and print its figures")
+                       help="read a RASP .eng or RockSim .rse motor file and print its figures")
     p.add_argument("file", type=Path)
     p.add_argument("--designation", default=None, help="motor to take from a file of several")
     p.add_argument("--format", choices=("text", "json"), default="text")

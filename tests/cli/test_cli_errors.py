@@ -205,6 +205,29 @@ def test_motor_command_warns_of_an_impossible_specific_impulse(tmp_path):
     assert ok.returncode == 0 and "warning" not in ok.stderr
 
 
+def test_motor_command_reads_a_rocksim_file_as_the_vehicle_file_does(tmp_path):
+    # `aerorep motor` used to read every file as RASP text: a real .rse failed on its
+    # "header", and RASP text named .rse was accepted here but refused by thrust_curve
+    from aerorep.io.vehicle_yaml import load_vehicle
+
+    rse = ROOT / "tests" / "data" / "rse" / "AeroTech_K828FJ.rse"
+    result = run("motor", str(rse), "--format", "json")
+    assert result.returncode == 0, result.stderr
+    info = json.loads(result.stdout)
+    vehicle_file = tmp_path / "v.yaml"
+    vehicle_file.write_text(
+        (VEHICLES / "hpr_k650.yaml").read_text(encoding="utf-8").replace(
+            "thrust_curve: motors/valkyrie.eng", f"thrust_curve: {rse}"), encoding="utf-8")
+    motor = load_vehicle(vehicle_file).motor
+    assert info["designation"] == motor.designation == "K828FJ"
+    assert info["total_impulse_n_s"] == pytest.approx(motor.total_impulse, rel=1e-12)
+    disguised = tmp_path / "valkyrie.rse"
+    disguised.write_bytes((VEHICLES / "motors" / "valkyrie.eng").read_bytes())
+    refused = run("motor", str(disguised))
+    assert refused.returncode == 2
+    assert "valkyrie.rse" in refused.stderr and "RockSim" in refused.stderr
+
+
 def test_dispersion_does_not_write_into_a_folder_of_other_files(tmp_path):
     # build refuses a folder that is not a report; dispersion now does too
     folder = tmp_path / "notes"

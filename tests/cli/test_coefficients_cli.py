@@ -77,3 +77,14 @@ def test_bad_lists_name_the_option_and_its_range(capsys, option, value, words):
     code = main(["coefficients", str(ROOT / "vehicles" / "model_rocket.yaml"), option, value])
     assert code == 2
     assert words in capsys.readouterr().err
+
+
+def test_motor_dir_with_a_vehicle_file_is_not_silently_ignored():
+    """--motor-dir finds the motor of an .ork design; a vehicle file names its own motor, so
+    the option is reported as ignored (the table is the same as without it)."""
+    plain = run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5")
+    given = run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5", "--motor-dir", "vehicles")
+    assert given.returncode == 0, given.stderr
+    assert given.stdout == plain.stdout
+    assert "--motor-dir is ignored" in given.stderr and "motor.thrust_curve" in given.stderr
+    assert "--motor-dir" not in plain.stderr

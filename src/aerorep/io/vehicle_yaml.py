@@ -372,7 +372,7 @@ def _motor_in_folder(r: Reader, spec: dict, path: tuple) -> tuple[str, str]:
     common name such as K650 inside it, when only one file matches)."""
     from aerorep.errors import AerorepError
     from aerorep.io.eng import read_eng
-    from aerorep.io.rse import read_rse
+    from aerorep.io.motor_file import MOTOR_FILE_SUFFIXES, read_motor_file
 
     key = path + ("motor_folder",)
     value = spec.get("motor_folder")
@@ -389,14 +389,13 @@ def _motor_in_folder(r: Reader, spec: dict, path: tuple) -> tuple[str, str]:
     if not isinstance(designation, str) or not designation.strip():
         raise r.error(path + ("designation",), "is required with motor_folder",
                       "the motor's designation, e.g. 1997-K650-PK-21 or K650")
-    files = sorted(p for p in folder.iterdir() if p.suffix.lower() in (".eng", ".rse"))
+    files = sorted(p for p in folder.iterdir() if p.suffix.lower() in MOTOR_FILE_SUFFIXES)
     if len(files) > MAX_MOTOR_FILES:
         raise r.error(key, f"holds {len(files)} motor files", f"at most {MAX_MOTOR_FILES}")
     exact, partial, names, named = [], [], [], {}
     for file in files:
-        reader = read_rse if file.suffix.lower() == ".rse" else read_eng
         try:
-            motor = reader(file)
+            motor = read_motor_file(file)
         except AerorepError:
             continue  # a file of several motors or a broken one: try the exact name below
         names.append(motor.designation)
@@ -427,8 +426,7 @@ def _motor_in_folder(r: Reader, spec: dict, path: tuple) -> tuple[str, str]:
 
 
 def _propulsion(r: Reader, top: dict, body: Body) -> Propulsion:
-    from aerorep.io.eng import read_eng
-    from aerorep.io.rse import read_rse
+    from aerorep.io.motor_file import read_motor_file
 
     path = ("motor",)
     if "motor" not in top:
@@ -454,9 +452,8 @@ def _propulsion(r: Reader, top: dict, body: Body) -> Propulsion:
                               "either a thrust curve or a constant thrust")
         eng = r.file_path(spec, "thrust_curve", path)
         designation = r.text(spec, "designation", path, required=False) or None
-        reader = read_rse if eng.suffix.lower() == ".rse" else read_eng
         try:
-            motor = reader(eng, designation=designation)
+            motor = read_motor_file(eng, designation=designation)
         except MotorFileError as exc:
             if designation is not None and exc.line is None:  # the named motor is not there
                 raise r.error(path + ("designation",), f"{exc.problem} (in {eng.name})",
