@@ -29,6 +29,8 @@ GOOD = [
     ("0.17 rad", "angle", 0.17),
     ("90 degree", "angle", math.pi / 2),
     ("30 arcminute", "angle", math.radians(0.5)),
+    ("100 grad", "angle", math.pi / 2),  # the gradian, whatever pint calls it
+    ("50 gon", "angle", math.pi / 4),
     ("4.2 kg m^2", "inertia", 4.2),
     ("4.2 kg*m**2", "inertia", 4.2),
     ("120 kg cm^2", "inertia", 0.012),

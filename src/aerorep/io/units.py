@@ -27,7 +27,9 @@ KINDS: dict[str, tuple[str, str, str]] = {
     "number": ("", "", "a plain number"),
 }
 
-_ANGLE_UNITS = {"radian", "degree", "arcminute", "arcsecond", "turn", "gradian", "milliradian"}
+#: pint names the gradian (grad, gon) "grade" in some versions, "gradian" in others.
+_ANGLE_UNITS = {"radian", "degree", "arcminute", "arcsecond", "turn", "gradian", "grade",
+                "milliradian"}
 
 #: Longest string read as a quantity [characters].
 MAX_QUANTITY_CHARS = 100
