@@ -60,8 +60,9 @@ def _build_stack_report(stack, out, *, pdf_step, progress, timestamp, openrocket
     _check_destination(out)
     say("computing every configuration and the staged flight")
     stacked = compute_stack_results(stack)
-    results = dataclasses.replace(compute_results(first, fly=False),
-                                  flight=stacked.flight.as_flight_result())
+    results = dataclasses.replace(
+        compute_results(first, fly=False, design_flight=stacked.configurations[0].flight),
+        flight=stacked.flight.as_flight_result())
     comparison = None
     if openrocket is not None:  # while the whole stack flies: its mass and aerodynamics
         from aerorep.openrocket_compare import compare_with_openrocket
@@ -190,7 +191,7 @@ def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocke
         "index.html": html.encode("utf-8"),
         "summary.json": (json.dumps(context.summary, indent=2, sort_keys=False) + "\n").encode(),
     }
-    files.update(data_files(results))
+    files.update(data_files(results, multistage=stack is not None))
     if dispersion is not None:
         files["dispersion.csv"] = dispersion.to_frame().to_csv(
             index=False, float_format="%.8g").encode()
@@ -201,7 +202,7 @@ def _render_and_write(results, out: Path, *, pdf_step, say, timestamp, openrocke
     return out
 
 
-def data_files(results) -> dict[str, bytes]:
+def data_files(results, *, multistage: bool = False) -> dict[str, bytes]:
     """The machine-readable tables beside the report.
 
     ``coefficients.csv`` (every column of the coefficient table, with the drag
@@ -209,6 +210,9 @@ def data_files(results) -> dict[str, bytes]:
     flight uses), and the same two curves as header-less ``mach,cd`` files
     ``drag_power_off.csv`` and ``drag_power_on.csv``, which RocketPy's
     ``power_off_drag``/``power_on_drag`` and OpenRocket's custom drag read as they are.
+    ``rocketpy_flight.py`` and its ``motor_thrust.csv`` (a RocketPy model of the flight)
+    are written for a single-stage vehicle only: for a ``multistage`` one they would fly
+    configuration 1 alone, its upper stages as dead weight.
     """
     from aerorep.results import DRAG_COLUMNS
 
@@ -232,7 +236,7 @@ def data_files(results) -> dict[str, bytes]:
         for name, cd in (("drag_power_off.csv", cd_off), ("drag_power_on.csv", cd_on)):
             files[name] = "".join(f"{m:.6g},{c:.6g}\n" for m, c in zip(mach, cd)).encode()
     files["coefficients.csv"] = frame.to_csv(index=False, float_format="%.10g").encode()
-    if results.drag is not None:
+    if results.drag is not None and not multistage:
         from aerorep.io.rocketpy_export import rocketpy_script, thrust_csv
 
         files["rocketpy_flight.py"] = rocketpy_script(results.vehicle).encode()

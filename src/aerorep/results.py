@@ -76,6 +76,10 @@ class Results:
         Mach 0.05 to :func:`report_mach_range`, alpha 0 to 20 deg, moments about
         the lift-off cg.
     design_mach : float
+    design_mach_source : str
+        Where it comes from: ``"file"`` (``aerorep.design_mach``), ``"flight"`` (the
+        highest Mach number flown, :func:`flown_design_mach`) or ``"estimate"``
+        (:func:`aerorep.performance.estimated_design_mach`, drag-free).
     static_margin_design : tuple of float
         (x_np - x_cg)/d at the design Mach, lift-off and burnout cg [calibres].
     static_margin_min : tuple of float
@@ -90,6 +94,7 @@ class Results:
     design_mach: float
     static_margin_design: tuple[float, float]
     static_margin_min: tuple[float, float]
+    design_mach_source: str = "estimate"
     drag: DragResults | None = None
     drag_loss: object | None = None
     optimum_thrust: object | None = None
@@ -185,9 +190,11 @@ def report_mach_range(design_mach: float) -> float:
     return float(min(6.0, max(2.5, 1.3 * design_mach)))
 
 
-def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
+def compute_results(vehicle: Vehicle, *, fly: bool = True, design_flight=None) -> Results:
     """Mass properties, coefficients, drag, static margins and (``fly``) the flight of
-    ``vehicle`` with the stability along it."""
+    ``vehicle`` with the stability along it. ``design_flight``: without ``fly``, a flight
+    of the vehicle flown elsewhere (a multi-stage vehicle's segment) whose highest Mach
+    number is the design Mach (:func:`flown_design_mach`)."""
     from aerorep import parallel
 
     # the drag-loss studies need only the vehicle: in other processes when allowed
@@ -198,17 +205,29 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
     burnout = mass_properties(vehicle, np.array([motor.burn_time]))
     design = estimated_design_mach(vehicle)
     top = report_mach_range(design)
-    mach = np.union1d(np.round(np.linspace(0.05, top, 120), 4),
-                      [m for m in TABLE_MACH + (design,) if m <= top])
-    table = build_coefficients(vehicle, mach, np.radians(REPORT_ALPHA_DEG),
-                               x_ref=float(liftoff.cg[0]))
+    grid = np.round(np.linspace(0.05, top, 120), 4)
+
+    def report_table(design_mach: float) -> CoefficientTable:
+        mach = np.union1d(grid, [m for m in TABLE_MACH + (design_mach,) if m <= top])
+        return build_coefficients(vehicle, mach, np.radians(REPORT_ALPHA_DEG),
+                                  x_ref=float(liftoff.cg[0]))
+
+    table = report_table(design)
+    drag = compute_drag(vehicle, top)
+    flown = fly_vehicle(vehicle, table) if fly else {}
+    flown_mach = flown_design_mach(vehicle, flown.get("flight", design_flight))
+    source = "file" if vehicle.aerodynamics.design_mach is not None else "estimate"
+    if flown_mach is not None and flown_mach <= top:
+        source = "flight"
+        if flown_mach != design:
+            # the same rows plus the flown design Mach's (rows do not depend on one another)
+            design = flown_mach
+            table = report_table(design)
     slopes = table.slopes()
     x_np = slopes["x_np"].to_numpy()
     i_design = int(np.argmin(np.abs(slopes["mach"].to_numpy() - design)))
     d = vehicle.reference_diameter
     cgs = (float(liftoff.cg[0]), float(burnout.cg[0]))
-    drag = compute_drag(vehicle, top)
-    flown = fly_vehicle(vehicle, table) if fly else {}
     return Results(
         optimum_thrust=optimum.result() if optimum is not None else None,
         vehicle=vehicle,
@@ -217,12 +236,24 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True) -> Results:
         burnout=burnout,
         coefficients=table,
         design_mach=design,
+        design_mach_source=source,
         static_margin_design=tuple(float(static_margin(x_np[i_design], cg, d)) for cg in cgs),
         static_margin_min=tuple(float(np.min(static_margin(x_np, cg, d))) for cg in cgs),
         drag=drag,
         drag_loss=study.result(),
         **flown,
     )
+
+
+def flown_design_mach(vehicle: Vehicle, flight) -> float | None:
+    """The design Mach number of a vehicle file that names none, once it has flown: the
+    flight's highest Mach number, rounded to two decimals and clipped to 0.1 to 6 (the
+    Mach number the vehicle is designed to reach; before the flight,
+    :func:`aerorep.performance.estimated_design_mach`'s drag-free estimate chooses the
+    table's range). None when the file names one or the flight never left the rail."""
+    if vehicle.aerodynamics.design_mach is not None or flight is None or not flight.left_rail:
+        return None
+    return round(min(6.0, max(0.1, float(flight.frame["mach"].max()))), 2)
 
 
 def drag_loss_study_of(vehicle: Vehicle):

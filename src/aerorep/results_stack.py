@@ -131,8 +131,16 @@ def compute_stack_results(stack: Stack, *, wind: bool = True) -> StackResults:
         seg = flight.segments[i] if i < len(flight.segments) else None
         stability = None
         if seg is not None and (seg.frame["phase"] != "rail").any():
+            extra = {}
+            if i > 0:  # an upper configuration: where it starts and where its motor lights
+                extra["separation"] = float(seg.frame["time"].iloc[0])
+                ignition = stack.ignition_time(i)
+                if ignition is not None and extra["separation"] < ignition <= float(
+                        seg.frame["time"].iloc[-1]):
+                    extra["ignition"] = float(ignition)
             stability = stability_along_flight(vehicle, seg, tables[i],
-                                               initial_roll_rate_rad_s=spin)
+                                               initial_roll_rate_rad_s=spin,
+                                               extra_points=extra)
             if len(stability.samples):
                 spin = float(stability.samples["roll_rate_rad_s"].iloc[-1])
         configs.append(ConfigurationResults(

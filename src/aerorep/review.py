@@ -55,8 +55,8 @@ CHECKS = {
     "damping_ratio_min": Check(
         "damping_ratio_min", "Short-period damping ratio, minimum", "", "damping_ratio_min",
         "min", "lowest damping ratio of (14.3-8) in the dense-air flight: the chapter's "
-        "fixed flight path, without the normal force's flight-path term that the second "
-        "damping column of section 'Dynamic stability' adds"),
+        "fixed flight path, without the normal force's flight-path term that the "
+        "short-period tables' column 'ζ with Z_α' adds"),
     "max_dynamic_pressure": Check(
         "max_dynamic_pressure", "Dynamic pressure, maximum", "Pa", "max_dynamic_pressure",
         "max", "highest q = rho V^2 / 2 of the flight with wind"),

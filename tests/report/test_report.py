@@ -148,9 +148,13 @@ def test_same_inputs_same_html_and_summary_in_one_process_or_two(tmp_path, monke
 def test_notes_and_stability_verdict_are_shown(reports):
     _vehicle, folder = reports["hpr_k650"]
     html = (folder / "index.html").read_text()
-    assert "estimated from the ideal burnout speed without drag" in html  # no design_mach
+    # no design_mach in the file: the flight's highest Mach number, not the drag-free estimate
+    assert "the highest Mach number of the flight" in html
     assert "statically stable" in html
     summary_ = json.loads((folder / "summary.json").read_text())
+    assert summary_["design_mach_source"] == "flight"
+    assert summary_["design_mach"] == round(summary_["max_mach"], 2)
+    assert summary_["coefficients"]["mach"] == summary_["design_mach"]  # a row of its own
     statuses = {c["status"] for c in summary_["requirements"].values()}
     assert statuses and statuses <= {"pass", "warn", "fail"}  # every requirement judged
     for status in statuses:
@@ -205,6 +209,37 @@ def test_multi_stage_vehicle_gets_the_cp_error_per_configuration(reports):
     assert summary[key] == pytest.approx(min(per_configuration), abs=1e-9)
     assert "d the reference diameter of the configuration flying" in (
         folder / "index.html").read_text()
+
+
+def test_multi_stage_report_shows_every_stage_not_only_the_first(reports):
+    """A design review of a two-stage vehicle found the sustainer missing from the sections
+    outside 'Stages': its motor, its file's hash, its staging events, its aerodynamics."""
+    stack, folder = reports["two_stage"]
+    summary = json.loads((folder / "summary.json").read_text())
+    html = (folder / "index.html").read_text()
+    motors = summary["motors"]
+    assert [m["designation"] for m in motors] == ["4263-L1350-CS-P", "1997-K650-PK-21"]
+    assert summary["stack_total_impulse_n_s"] == pytest.approx(
+        sum(s.propulsion.motor.total_impulse for s in stack.stages), rel=1e-12)
+    assert motors[0]["ignition_time_s"] == 0.0
+    assert motors[1]["ignition_time_s"] == pytest.approx(stack.times.ignition[0])  # sustainer
+    assert motors[1]["burnout_time_s"] == pytest.approx(summary["burnout_time_s"])
+    assert {f["file"] for f in summary["input_files"]} == {
+        "two_stage.yaml", "astra.eng", "valkyrie.eng"}
+    for words in ("Motors in firing order", "stage 2 (booster) separation",
+                  "stage 1 (sustainer) ignition", "Aerodynamics of every configuration",
+                  "Mass of every configuration", "the downwash of a fin set"):
+        assert words in html, words
+    # a RocketPy script would fly the whole stack on the booster alone
+    assert not (folder / "rocketpy_flight.py").exists()
+    # the upper stage's stability where it starts and where its motor lights
+    upper = summary["configurations"][1]["short_period"]
+    assert {"separation", "ignition"} <= set(upper)
+    assert upper["separation"]["time_s"] < upper["ignition"]["time_s"]
+    # its margin less the validation CP error is below 0 (transonic CP errors of up to 3
+    # calibres): a FAIL of the automatic check, and named in the key figures
+    assert summary["static_margin_min_less_validation_cp_error_cal"] < 0
+    assert "FAIL: static stability allowing for the CP error found in validation" in html
 
 
 def test_other_method_sets_get_no_cp_error_from_validation(tmp_path):

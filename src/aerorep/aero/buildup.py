@@ -184,13 +184,13 @@ def build_coefficients(vehicle: Vehicle, mach, alpha=(0.0,), *, x_ref: float | N
     # --- body parts: potential lift, slender-body (14.2-4), (14.2-9) or supersonic methods ---
     if method_set == "openrocket":
         alpha_factor = np.sin(A) * np.ones(shape)
-        for name, part in zip(_part_names(vehicle), vehicle.body.parts):
+        for k, (name, part) in enumerate(zip(_part_names(vehicle), vehicle.body.parts)):
             cna = body_aero.slender_body_normal_force_slope(
                 np.pi * part.fore_radius**2, np.pi * part.aft_radius**2, s_ref)
             slope_of[name] = np.full(mach.size, cna)
             xcp_of[name] = np.full(shape, body_aero.slender_body_center_of_pressure(part))
             cn_of[name] = cna * alpha_factor
-            components.append(Component(name, f"{part.kind} (part {name})",
+            components.append(Component(name, f"{part.kind} (body part {k + 1})",
                                         "slender-body theory, (14.2-4), (14.2-9)"))
     else:
         # slender-body theory through Mach 1; shock-expansion nose and cylinder, measured
@@ -201,7 +201,7 @@ def build_coefficients(vehicle: Vehicle, mach, alpha=(0.0,), *, x_ref: float | N
             slope_of[name] = parts_slope.slope[k]
             xcp_of[name] = np.broadcast_to(parts_slope.x_cp[k][:, None], shape)
             cn_of[name] = parts_slope.slope[k][:, None] * alpha_factor
-            components.append(Component(name, f"{part.kind} (part {name})",
+            components.append(Component(name, f"{part.kind} (body part {k + 1})",
                                         parts_slope.method[k]))
 
     # --- viscous cross-flow (14.2-6) --------------------------------------------------------

@@ -25,6 +25,19 @@ def design_point_summary(results: Results) -> dict:
     return out
 
 
+def _design_mach_words(results: Results) -> str:
+    """Where the design Mach number comes from."""
+    if results.design_mach_source == "file":
+        return "the vehicle file's aerodynamics.design_mach"
+    if results.design_mach_source == "flight":
+        return ("the highest Mach number of the flight (for a multi-stage vehicle, of "
+                "configuration 1's part of it); aerodynamics.design_mach in the vehicle file "
+                "sets another")
+    return ("estimated from the ideal burnout speed without drag: Tsiolkovsky's Δv less the "
+            "gravity loss g0 t_b of a vertical burn, over the launch site's speed of sound, "
+            "clipped to 6; aerodynamics.design_mach in the vehicle file sets it")
+
+
 def aero_section(results: Results) -> list:
     """Tables and figures of the normal-force section."""
     vehicle, table, design_mach = results.vehicle, results.coefficients, results.design_mach
@@ -98,11 +111,7 @@ def aero_section(results: Results) -> list:
                             "non-linear and moves the cp with α.", figures.to_svg(fig)))
     design_row = zero.iloc[int(np.argmin(np.abs(mach - design_mach)))]
     items.append(Row("Design Mach number", f"{design_mach:.3g}",
-                     note="" if vehicle.aerodynamics.design_mach is not None else
-                     "estimated from the ideal burnout speed without drag: Tsiolkovsky's "
-                     "Δv less the gravity loss g0 t_b of a vertical burn, over the launch "
-                     "site's speed of sound, clipped to 6; aerodynamics.design_mach in the "
-                     "vehicle file sets it"))
+                     note=_design_mach_words(results)))
     x_np = float(design_row["x_np"])
     items.append(Row("Neutral point at the design Mach", f"{x_np:.4g} m from the nose tip"))
     for (label, _x), at_design, lowest in zip(cg_marks, results.static_margin_design,
@@ -116,4 +125,10 @@ def aero_section(results: Results) -> list:
                      note="with either cg at any Mach of the table, a bound, not a flight "
                           "condition; the margin along the flight, where each Mach number "
                           "meets its own cg, is in section 'Static stability'"))
+    if len(vehicle.fins) > 1:
+        items.append(Row("Not evaluated here", "the downwash of a fin set on the fin sets "
+                         "behind it: each fin set's lift is that of an isolated set on the "
+                         "body, so an aft set's lift, and with it the margin, is an upper "
+                         "bound (a forward set's trailing vortices lower the angle the aft "
+                         "set meets, NACA Report 1307's tail interference)"))
     return items

@@ -132,6 +132,7 @@ def _context(results: Results, *, timestamp: datetime | None = None,
 
     summary = build_summary(vehicle, at_liftoff, at_burnout, timestamp)
     summary["design_mach"] = design_mach
+    summary["design_mach_source"] = results.design_mach_source
     summary["aero_method_set"] = table.method_set
     summary["coefficients"] = design_point_summary(results)
     summary["static_margin_at_design_mach_cal"] = {"liftoff": results.static_margin_design[0],
@@ -141,9 +142,18 @@ def _context(results: Results, *, timestamp: datetime | None = None,
     summary.update(flight_summary(results))
     figures_, where = requirement_figures(results)
     if stack is not None:
-        from aerorep.report.stack_section import stack_damping_in_window, stack_summary
+        from aerorep.report.stack_section import (
+            stack_damping_in_window,
+            stack_input_files,
+            stack_summary,
+            stage_motors,
+        )
 
         summary.update(stack_summary(stack))
+        summary["motors"] = stage_motors(stack)
+        summary["stack_total_impulse_n_s"] = sum(m["total_impulse_n_s"]
+                                                 for m in summary["motors"])
+        summary["input_files"] = stack_input_files(stack)
         zetas = [c.get("damping_ratio_min") for c in summary["configurations"]]
         zetas = [z for z in zetas if z is not None]
         if zetas:
@@ -168,9 +178,9 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         # timings vary from run to run: keep summary.json byte-reproducible without them
         summary["dispersion"] = {k: v for k, v in dispersion.summary.items()
                                  if k not in ("elapsed_s", "flight_time_s", "flights_per_second")}
+    automatic = _automatic_checks(summary)
     sections = [
-        Section("checks", "Design-review checks", [_requirements_table(checks),
-                                                   _automatic_checks(summary)]),
+        Section("checks", "Design-review checks", [_requirements_table(checks), automatic]),
         Section("vehicle", "Vehicle",
                 [_side_view(vehicle, at_liftoff, at_burnout, x_np_design, design_mach)]
                 + _vehicle_tables(vehicle) + [Row("Drag law", summary["drag_law"])]),
@@ -180,7 +190,8 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Section("motor", "Motor", [_motor_table(vehicle), _thrust_figure(vehicle)]),
         Section("aero", "Normal force and centre of pressure", aero_section(results)),
         Section("drag", "Drag", drag_section(results)),
-        Section("flight", "Flight", flight_section(results)),
+        Section("flight", "Flight", flight_section(
+            results, () if stack is None else tuple(s.name for s in stack.stack.stages))),
         Section("static", "Static stability", static_section(
             results, None if stack is None else
             tuple(c.vehicle.reference_diameter for c in stack.configurations))),
@@ -188,12 +199,33 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Section("roll", "Roll", roll_section(results)),
         Section("wind", "Wind", wind_section(results)),
         Section("drag-loss", "Drag losses and culmination altitude", drag_loss_section(results)),
-        Section("atmosphere", "Atmosphere", _atmosphere(vehicle)),
+        Section("atmosphere", "Atmosphere", _atmosphere(vehicle, summary.get("apogee_m"))),
     ]
     if stack is not None:
-        from aerorep.report.stack_section import stack_section
+        from aerorep.report.stack_section import stack_motor_items, stack_section
 
         sections = [sec for sec in sections if sec.id not in ("dynamic", "roll", "wind")]
+        for sec in sections:
+            if sec.id == "motor":
+                sec.items[:] = stack_motor_items(stack)
+            elif sec.id == "mass":
+                sec.items.insert(0, Row("Configuration 1", "the whole stack on the first "
+                                        "motor: the upper stages, propellant included, count "
+                                        "in its dry mass; section 'Stages' gives the mass of "
+                                        "every configuration"))
+            elif sec.id == "drag-loss":
+                sec.items.insert(0, Row("Configuration 1", "these studies are of the whole "
+                                        "stack on the first motor alone, the upper stages "
+                                        "carried as inert mass, so their culmination altitude "
+                                        "is not the staged flight's apogee "
+                                        f"({fmt(summary.get('apogee_m'), 5)} m, section "
+                                        "'Flight')" + (
+                                            "; on the first motor's own thrust curve the "
+                                            "vertical point-mass ascent culminates at "
+                                            f"{fmt(summary['vertical_culmination_altitude_m'])}"
+                                            " m (summary.json vertical_culmination_altitude_m)"
+                                            if summary.get("vertical_culmination_altitude_m")
+                                            is not None else "")))
         at = next(i for i, sec in enumerate(sections) if sec.id == "static") + 1
         sections.insert(at, Section("stages", "Stages", stack_section(stack)))
     if dispersion is not None:
@@ -212,10 +244,14 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Row("Length", fmt(vehicle.length), "m"),
         Row("Reference diameter", fmt(vehicle.reference_diameter * 1e3), "mm"),
         Row("Lift-off mass", fmt(summary["liftoff_mass_kg"]), "kg"),
-        Row("Total impulse", fmt(motor.total_impulse), "N s"),
+        Row("Total impulse", fmt(motor.total_impulse), "N s") if stack is None else
+        Row("Total impulse", fmt(summary["stack_total_impulse_n_s"]), "N s", " + ".join(
+            f"{fmt(m['total_impulse_n_s'])} ({m['designation']}, stage {m['stage']})"
+            for m in summary["motors"])),
         Row("Thrust-to-weight, average / peak",
             f"{fmt(summary['average_thrust_to_weight'], 3)} / "
-            f"{fmt(summary['max_thrust_to_weight'], 3)}", "", "over the lift-off weight"),
+            f"{fmt(summary['max_thrust_to_weight'], 3)}", "", "over the lift-off weight"
+            + ("" if stack is None else ", first motor")),
         Row("Static margin at the design Mach, lift-off / burnout cg",
             f"{fmt(margins['design'][0], 3)} / {fmt(margins['design'][1], 3)}", "calibres",
             f"bounds: each cg at M {fmt(design_mach, 3)}, whether or not it flies there; "
@@ -244,6 +280,13 @@ def _context(results: Results, *, timestamp: datetime | None = None,
                          "all met" + (" (warnings)" if any(
                              c["status"] == "warn" for c in summary["requirements"].values())
                              else ""), "", "nominal flight, section 1"),)
+    flagged = [f"{status}: {check[0][0].lower() + check[0][1:]} ({result})"
+               for status in ("FAIL", "WARN") for check in automatic.rows
+               for result in [check[1]] if check[2] == status
+               and not check[0].startswith("Requirements in the dispersed")]
+    if flagged:
+        key = key + (Row("Automatic checks", "; ".join(flagged), "",
+                         "the checks every report makes, section 1"),)
     failing = _dispersion_failures(summary)
     if summary["requirements"] and failing:
         dispersed = summary["dispersion"]["requirement_failure"]
@@ -418,12 +461,14 @@ def _automatic_checks(summary: dict) -> Table:
         rows.append(("Static stability allowing for the CP error found in validation",
                      "not evaluated" if allowed is None else
                      fmt(allowed, 3) + " calibres minimum",
-                     "—" if allowed is None else "PASS" if allowed > floor else "WARN",
+                     "—" if allowed is None else "PASS" if allowed > floor else
+                     "FAIL" if allowed <= 0.0 else "WARN",
                      ("the margin less the largest aft CP error aerorep has shown against "
                       "the wind tunnel in the same Mach band, lowest from rail exit to "
                       "apogee (section 'Static stability'), "
                       + ("against 0" if required is None else
-                         f"against the required minimum {fmt(floor, 3)} calibres"))))
+                         f"against the required minimum {fmt(floor, 3)} calibres")
+                      + "; FAIL at 0 or less: with that error the vehicle may be unstable")))
     crossings = summary.get("roll_resonance")
     if crossings is None and summary.get("configurations"):
         crossings = [c for conf in summary["configurations"]
@@ -520,6 +565,10 @@ def _vehicle_tables(vehicle: Vehicle) -> list:
                                                f"{fmt(fin.body_radius / fin.semispan, 3)}", ""),
             ("Wetted area, all panels", fmt(fin.wetted_area), "m²"),
         ]
+        aft = max(fin.root_trailing_edge, fin.tip_trailing_edge) - body.length
+        if aft > 1e-6:
+            rows.append(("Aft of the base (the body length leaves it out)",
+                         fmt(aft * 1e3, 3), "mm"))
         tables.append(Table(f"Fin set {i + 1}", ("quantity", "value", "unit"), tuple(rows)))
     return tables
 
@@ -605,14 +654,24 @@ def _thrust_figure(vehicle: Vehicle) -> FigureData:
                       figures.to_svg(fig))
 
 
-def _atmosphere(vehicle: Vehicle) -> list:
+def atmosphere_top(site: float, apogee: float | None) -> float:
+    """Top of the atmosphere section's figure and table [m]: 100 km, or for a flight that
+    stays low twice its apogee above sea level, at least 20 km (the tropopause and the
+    layer above it in view)."""
+    if apogee is None or not math.isfinite(apogee):
+        return 100_000.0
+    return float(min(100_000.0, max(20_000.0, 2.0 * (site + apogee))))
+
+
+def _atmosphere(vehicle: Vehicle, apogee: float | None = None) -> list:
     site = vehicle.launch.site_altitude
-    altitudes = np.linspace(max(site, 0.0), 100_000.0, 301)
+    top = atmosphere_top(site, apogee)
+    altitudes = np.linspace(max(site, 0.0), top, 301)
     state = us1976(altitudes)
     fig = figures.atmosphere_profile(altitudes / 1e3, state.temperature, state.pressure,
                                      state.density, state.speed_of_sound)
     marks = [site] + [h for h in (1_000, 5_000, 11_000, 20_000, 32_000, 50_000, 80_000)
-                      if h > site]
+                      if site < h <= top]
     table_state = us1976(np.array(marks, dtype=float))
     rows = tuple(
         (fmt(h / 1e3, 4), fmt(t, 5), fmt(p, 5), fmt(rho, 5), fmt(a, 5), fmt(mu * 1e5, 5))
@@ -632,5 +691,6 @@ def _atmosphere(vehicle: Vehicle) -> list:
         wind_text = (f"profile of {len(wind.profile_altitude)} points, up to "
                      f"{float(np.max(wind.profile_speed)):.3g} m/s")
     figure = FigureData("atmosphere", "U.S. Standard Atmosphere 1976 from the launch site to "
-                        "100 km.", figures.to_svg(fig))
+                        f"{top / 1e3:.3g} km.",
+                        figures.to_svg(fig))
     return [table, figure, Row("Wind", wind_text)]

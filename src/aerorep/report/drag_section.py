@@ -67,8 +67,8 @@ def drag_section(results: Results) -> list:
                           ("total C_D0, power on", "CD0")):
         source = on if "power on" in label else off
         rows.append((label, "sum of the components" if "total" in label else
-                     "jet fills the nozzle exit") + tuple(fmt(source[column].iloc[i], 3)
-                                                          for i in rows_at))
+                     _power_on_base_words(results.vehicle))
+                    + tuple(fmt(source[column].iloc[i], 3) for i in rows_at))
     items.append(Table("Zero-lift drag coefficient by component on S = π d²/4, power off "
                        "(a component zero at every Mach number is left out). coefficients.csv "
                        "carries the subtotals: C_D = CD_friction + CD_pressure + CD_wave + "
@@ -95,6 +95,17 @@ def drag_section(results: Results) -> list:
 def _signed(value: float) -> str:
     """'+ 0.93' or '− 0.3125': a term of a sum, its sign as the operator."""
     return f"{'−' if value < 0 else '+'} {abs(value):.4g}"
+
+
+def _power_on_base_words(vehicle) -> str:
+    """How the power-on base drag differs from the power-off one."""
+    from aerorep.aero.drag.base import DEFAULT_NOZZLE_FRACTION
+
+    de = getattr(vehicle.propulsion, "nozzle_exit_diameter", None)
+    exit_words = (f"its {de * 1e3:.4g} mm exit" if de is not None else
+                  f"an exit of {DEFAULT_NOZZLE_FRACTION:g} of the base diameter, assumed "
+                  "(motor.nozzle_exit_diameter sets it)")
+    return f"the jet fills the nozzle, {exit_words}: the base drag acts on the rest"
 
 
 def _law_words(drag) -> str:
@@ -168,6 +179,20 @@ def _k_psi_map(own: dict) -> list:
                   ("vehicle", "d [m]", "M0 [kg]", "K [m²/MN]", "psi0", "source"), rows)]
 
 
+def full_thrust_restarts(time, thrust, bound: float, burn_time: float) -> int:
+    """How often a thrust programme returns to full thrust (at least 0.9 of ``bound``) after
+    falling below 0.1 of it, before ``burn_time``: 0 for full thrust, singular arc, coast."""
+    t = np.asarray(time, dtype=float)
+    level = np.asarray(thrust, dtype=float)[t <= burn_time] / bound
+    restarts, low = 0, False
+    for x in level:
+        if x < 0.1:
+            low = True
+        elif x >= 0.9 and low:
+            restarts, low = restarts + 1, False
+    return restarts
+
+
 def _optimum_programme(results: Results) -> list:
     opt = results.optimum_thrust
     if opt is None:
@@ -179,11 +204,17 @@ def _optimum_programme(results: Results) -> list:
         ("speed [m/s]", p.speed),
         ("altitude [km]", p.altitude / 1e3),
     ], burn_time=p.burn_time)
+    restarts = full_thrust_restarts(p.time, p.thrust, opt.max_thrust_to_weight, p.burn_time)
+    shape = ("full thrust, a singular arc that holds drag and weight in balance, then the "
+             "coast" if not restarts else
+             f"full thrust, then the thrust falls to zero and returns to full {restarts} "
+             f"time{'s' if restarts > 1 else ''} before burnout: the optimum coasts inside the "
+             "burn, which the collocation's nodes resolve only roughly; read the gain as an "
+             "estimate, not the programme as one to fly")
     return [
         FigureData("goddard", "Optimum thrust programme of a vertical ascent at this vehicle's "
                    f"K = {opt.K_m2_per_MN:.3g} m²/MN, I_sp and mass ratio (the Goddard problem, "
-                   "direct collocation with IPOPT): full thrust, a singular arc that holds "
-                   "drag and weight in balance, then the coast; dashed: end of the burn.",
+                   f"direct collocation with IPOPT): {shape}; dashed: end of the burn.",
                    figures.to_svg(fig)),
         Row("Gain of the optimum programme", f"{opt.resimulated_altitude / 1e3:.4g} km against "
             f"{opt.best_constant_altitude / 1e3:.4g} km for the best constant thrust "

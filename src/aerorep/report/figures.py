@@ -398,26 +398,32 @@ def fin_panels_projected(outline_x, outline_y, count: int) -> list[tuple]:
 
 
 @in_report_style
-def time_histories(time, series, burn_time: float | None = None, limits=None) -> Figure:
+def time_histories(time, series, burn_time: float | None = None, limits=None,
+                   marks=()) -> Figure:
     """Stacked plots sharing a time axis.
 
     ``series`` is a list of (label with unit, values); ``limits`` maps a series'
-    index to the (label, y) requirement limits drawn on it.
+    index to the (label, y) requirement limits drawn on it. ``burn_time`` draws a
+    "burnout" line; ``marks``, a list of (label, time), draws several event lines
+    instead (the staging events of a multi-stage flight), labelled in the top plot.
     """
     fig = _figure(1.55 * len(series) + 0.4)
     axes = fig.subplots(len(series), 1, sharex=True)
     axes = np.atleast_1d(axes)
+    marks = list(marks) or ([("burnout", burn_time)] if burn_time is not None else [])
     for k, (ax, (label, values)) in enumerate(zip(axes, series)):
         ax.plot(*_thin(time, values), color=BODY_COLOUR)
         ax.set_ylabel(label)
-        if burn_time is not None:
-            ax.axvline(burn_time, color="0.4", lw=0.8, ls="--")
+        for _name, t in marks:
+            ax.axvline(t, color="0.4", lw=0.8, ls="--")
         if limits and limits.get(k):
             _limit_lines(ax, limits[k])
             ax.legend(fontsize=6.3, loc="best")
-    if burn_time is not None:
-        axes[0].annotate("burnout", (burn_time, 1.0), xycoords=("data", "axes fraction"),
-                         xytext=(3, -10), textcoords="offset points", fontsize=7.5, color="0.3")
+    for j, (name, t) in enumerate(sorted(marks, key=lambda m: m[1])):
+        # one row per event, so close events' labels do not overprint
+        axes[0].annotate(name, (t, 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(3, -10 - 9 * j), textcoords="offset points", fontsize=7.5,
+                         color="0.3")
     axes[-1].set_xlabel("time from ignition [s]")
     return fig
 
@@ -514,6 +520,10 @@ def stacked_components(x, components, xlabel: str, ylabel: str, overlays=(),
     return fig
 
 
+#: Marker shapes of the points of :func:`xy_lines`, each point its own up to ten.
+POINT_MARKERS = ("o", "s", "^", "D", "v", "<", ">", "p", "h", "X")
+
+
 @in_report_style
 def xy_lines(panels, height: float = 3.4, *, log: bool = False, limits=(),
              x_marks=()) -> Figure:
@@ -537,8 +547,12 @@ def xy_lines(panels, height: float = 3.4, *, log: bool = False, limits=(),
         for k, (label, x, y) in enumerate(curves):
             ax.plot(*_thin(x, y), color=PALETTE[k % len(PALETTE)], label=label, lw=1.3)
         for k, (label, x, y) in enumerate(points or ()):
+            if label == "this vehicle":  # the one point a reader looks for: filled, larger
+                ax.plot([x], [y], marker="*", ms=11, ls="none", color="black", label=label,
+                        zorder=6)
+                continue
             # black outline, white fill: not to be read as one of the curves' colours
-            ax.plot([x], [y], marker=("o", "s", "^", "D", "v")[k % 5], ms=5, ls="none",
+            ax.plot([x], [y], marker=POINT_MARKERS[k % len(POINT_MARKERS)], ms=5, ls="none",
                     color="black", mfc="white", mew=1.2, label=label, zorder=5)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)

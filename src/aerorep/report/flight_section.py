@@ -132,18 +132,44 @@ def requirement_figures(results: Results) -> tuple[dict, dict]:
     window = stability_window(flight, results.vehicle.requirements.stability_q_fraction)
     if window is None:
         return figures_, where
+    free = flight.frame[flight.frame["phase"] != "rail"]
     for key, sense in (("static_margin_min", "min"), ("static_margin_max", "max")):
         found = _extreme_in_window(flight.frame, "static_margin", window.end, sense)
         if found is not None:
             figures_[key] = found[0]
-            where[key] = f"{window.words()}; found at t = {found[1]:.3g} s, M {found[2]:.2g}"
+            where[key] = (f"{window.words()}; found at t = {found[1]:.3g} s, M {found[2]:.2g}"
+                          + window_edge_words(free["time"], free["static_margin"], found[1],
+                                              window.end, sense, "the margin"))
     lowest = lowest_damping_in_window(results.stability, window.end)
     if lowest is not None:
         zeta, t_z = lowest
         mach = float(np.interp(t_z, flight.frame["time"], flight.frame["mach"]))
         figures_["damping_ratio_min"] = zeta
-        where["damping_ratio_min"] = f"{window.words()}; found at t = {t_z:.3g} s, M {mach:.2g}"
+        history = results.stability.history
+        where["damping_ratio_min"] = (
+            f"{window.words()}; found at t = {t_z:.3g} s, M {mach:.2g}"
+            + window_edge_words(history.time_s, history.damping_ratio, t_z, window.end, "min",
+                                "ζ"))
     return figures_, where
+
+
+def window_edge_words(time, values, t_found: float, end: float, sense: str,
+                      what: str) -> str:
+    """"; at the window's end: ζ falls further after it" when the extreme judged in the
+    window is its last sample and the history goes further beyond it (the value is then
+    the window's choice, not a turning point of the flight); "" otherwise."""
+    t = np.asarray(time, dtype=float)
+    v = np.asarray(values, dtype=float)
+    inside, after = t <= end, (t > end) & np.isfinite(v)
+    if not inside.any() or not after.any() or t_found < t[inside].max() - 1e-9:
+        return ""
+    at_end = float(v[inside][-1])
+    beyond = float(v[after].min()) if sense == "min" else float(v[after].max())
+    if (beyond < at_end) if sense == "min" else (beyond > at_end):
+        verb = "falls" if sense == "min" else "rises"
+        return (f"; at the window's end: {what} {verb} further after it, to {beyond:.3g}, "
+                "as q̄ drops")
+    return ""
 
 
 def lowest_damping_in_window(stability, end: float) -> tuple[float, float] | None:
@@ -177,7 +203,40 @@ def max_powered_alpha_deg(flight) -> float:
     return float(np.degrees(np.abs(f["alpha"][f["phase"] != "coast"]).max()))
 
 
-def flight_section(results: Results) -> list:
+def _event_rows(flight, stage_names) -> list[tuple[str, dict]]:
+    """(label, event row) of the events table: :data:`EVENT_LABELS` in their order for one
+    stage; for a multi-stage flight (``stage_names``, stage 1 first) every event in time
+    order, each stage's ignition, burnout and separation named ("stage 2 (booster)
+    burnout") in place of the last motor's unnamed burnout."""
+    if not stage_names:
+        return [(label, flight.events[name]) for name, label in EVENT_LABELS.items()
+                if name in flight.events]
+    out = []
+    for name, row in flight.events.items():
+        head, _, what = name.partition("_")
+        if head.startswith("stage") and head[5:].isdigit() and what:
+            k = int(head[5:])
+            stage = stage_names[k - 1] if k <= len(stage_names) else ""
+            out.append((f"stage {k} ({stage}) {what}" if stage else f"stage {k} {what}", row))
+        elif name in EVENT_LABELS and name != "burnout":
+            out.append((EVENT_LABELS[name], row))
+    return sorted(out, key=lambda item: item[1]["time_s"])
+
+
+def staging_marks(flight, stage_names) -> list[tuple[str, float]]:
+    """(label, time) of the burnouts and separations of a multi-stage flight, for the
+    time-history figures ("burnout 2", "separation 2": the stage's number)."""
+    marks = []
+    for k in range(1, len(stage_names) + 1):
+        for what in ("burnout", "separation"):
+            row = flight.events.get(f"stage{k}_{what}")
+            if row is not None:
+                marks.append((f"{what} {k}", float(row["time_s"])))
+    return marks
+
+
+def flight_section(results: Results, stage_names=()) -> list:
+    """Section "Flight"; ``stage_names`` (stage 1 first) for a multi-stage flight."""
     flight = results.flight
     items: list = []
     if flight is None:
@@ -190,10 +249,7 @@ def flight_section(results: Results) -> list:
                     note=f"status {flight.status}")]
     wind = results.vehicle.environment.wind
     rows = []
-    for name, label in EVENT_LABELS.items():
-        ev = flight.events.get(name)
-        if ev is None:
-            continue
+    for label, ev in _event_rows(flight, stage_names):
         rows.append((label, fmt(ev["time_s"], 4), fmt(ev["altitude_m"], 5),
                      fmt(ev["x_m"], 4, zero_below=1e-6),
                      fmt(ev["speed_m_s"], 4), fmt(ev["airspeed_m_s"], 4), fmt(ev["mach"], 3),
@@ -239,7 +295,7 @@ def flight_section(results: Results) -> list:
         ("Mach [-]", f["mach"].to_numpy()),
         ("q [kPa]", f["dynamic_pressure"].to_numpy() / 1e3),
         ("α [deg]", f["alpha_deg"].to_numpy()),
-    ], burn_time=burn)
+    ], burn_time=burn, marks=staging_marks(flight, stage_names) if stage_names else ())
     items.append(FigureData("flight-histories", "Altitude, speed, Mach number, dynamic "
                             "pressure and angle of attack from ignition to apogee.",
                             figures.to_svg(fig)))
@@ -253,9 +309,9 @@ def flight_section(results: Results) -> list:
                      if wind.speed else "still air"))
     for warning in flight.warnings:
         items.append(Row("Warning", warning))
-    descent = ("the descent and the impact point: this flight ends at apogee, and a "
-               "dispersion: section in the vehicle file adds a Dispersion section that flies "
-               "every case to impact and draws the impact ellipses"
+    descent = ("the descent and the impact point, since this flight ends at apogee (a "
+               "dispersion: section in the vehicle file adds a section 'Dispersion' that flies "
+               "every case to impact and draws the impact ellipses)"
                if results.vehicle.dispersion is None else
                "the descent and the impact point of this flight, which ends at apogee: the "
                "Dispersion section flies every dispersed case to impact")
@@ -362,9 +418,10 @@ def static_section(results: Results, diameters: tuple[float, ...] | None = None)
     if diameters is None:
         d_text = f"d = {results.vehicle.reference_diameter * 1e3:.4g} mm"
     else:
-        d_text = ("d the reference diameter of the configuration flying: "
-                  + ", ".join(f"{d * 1e3:.4g} mm" for d in diameters)
-                  + " for configurations 1 to " + str(len(diameters)))
+        d_text = ("d the reference diameter of the configuration flying ("
+                  + ", ".join(f"{d * 1e3:.4g} mm for configuration {k + 1}"
+                              for k, d in enumerate(diameters))
+                  + "), so the figures' margin changes its calibre at each separation")
     items: list = [
         Row("Definition", "static margin = (x_np − x_cg)/d in calibres, positive when stable: "
             "the chapter's (14.3-3) condition C_mα < 0 with x_np the neutral point "
@@ -494,10 +551,14 @@ def dynamic_section(results: Results) -> list:
         period = stability.points["max_q"]["period_s"]
         t_final = 5.0 * period if math.isfinite(period) else 2.0
         step, impulse = step_and_impulse(system, t_final)
-        y_step = np.degrees(np.asarray(step.outputs)[0, 1, :])  # alpha to a unit gust step
+        frame = results.flight.frame
+        v_q = float(np.interp(t_q, frame["time"], frame["airspeed"]))
+        # the model's alpha is the body's against the undisturbed path; the air meets it at
+        # alpha + w_g / V, which a gust raises at once and the weathercocking returns to 0
+        y_step = np.degrees(np.asarray(step.outputs)[0, 1, :] + 1.0 / v_q)
         y_imp = np.degrees(np.asarray(impulse.outputs)[0, 0, :])  # alpha to a moment impulse
         fig = figures.xy_lines([
-            ("time after the step [s]", "α per m/s of gust [deg]",
+            ("time after the step [s]", "α + w_g/V per m/s of gust [deg]",
              [("vertical gust step", np.asarray(step.time), y_step)], []),
             ("time after the impulse [s]", "α per N m s [deg]",
              [("moment impulse", np.asarray(impulse.time), y_imp)], []),
@@ -508,22 +569,28 @@ def dynamic_section(results: Results) -> list:
         wn_q = wn_q if math.isfinite(wn_q) and wn_q > 0 else 10.0
         omega = np.logspace(np.log10(wn_q / 30.0), np.log10(wn_q * 30.0), 200)
         response = frequency_response(system, omega)
-        magnitude = np.abs(np.asarray(response.frdata))  # (outputs, inputs, omega)
+        data = np.asarray(response.frdata)  # (outputs, inputs, omega), complex
+        magnitude = np.abs(data)
+        air = np.abs(data[0, 1, :] + 1.0 / v_q)  # alpha + w_g / V per unit gust
         bode = figures.xy_lines([
-            ("frequency [rad/s]", "|α| per m/s of gust [deg]",
-             [("gust", omega, np.degrees(magnitude[0, 1, :]))], []),
+            ("frequency [rad/s]", "|α + w_g/V| per m/s of gust [deg]",
+             [("gust", omega, np.degrees(air))], []),
             ("frequency [rad/s]", "|α| per N m of moment [deg]",
              [("misalignment moment", omega, np.degrees(magnitude[0, 0, :]))], []),
         ], log=True)
         items.append(FigureData("bode", "Frequency response of the linear short-period model "
-                                "at max q (python-control): angle of attack per unit sinusoidal "
-                                "vertical gust (left) and per unit pitching moment (right); the "
-                                "peak sits at the natural frequency, its height set by the "
-                                "damping.", figures.to_svg(bode)))
+                                "at max q (python-control): the angle the air meets, α + w_g/V "
+                                "(α of the body against the undisturbed flight path, w_g the "
+                                "gust), per unit sinusoidal vertical gust (left), and α per unit "
+                                "pitching moment (right); the peak sits at the natural "
+                                "frequency, its height set by the damping.",
+                                figures.to_svg(bode)))
         items.append(FigureData("responses", f"Linear short-period model at max q (t = "
-                                f"{t_q:.3g} s, python-control): angle of attack after a 1 m/s "
-                                "vertical gust step (left) and after a unit pitching-moment "
-                                "impulse (right).", figures.to_svg(fig)))
+                                f"{t_q:.3g} s, python-control): the angle the air meets, "
+                                f"α + w_g/V, after a 1 m/s vertical gust step (left: "
+                                f"{math.degrees(1.0 / v_q):.3g}° at once at V = {v_q:.4g} m/s, "
+                                "then weathercocked back to 0), and α after a unit "
+                                "pitching-moment impulse (right).", figures.to_svg(fig)))
     check = results.nonlinear_check
     if check is not None:
         items.append(Row(

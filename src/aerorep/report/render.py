@@ -49,6 +49,11 @@ _PRINT_LINE_CHARACTERS = 112
 _CELL_PADDING_CHARACTERS = 2
 
 
+#: Words longer than this may break inside a PDF table cell when a table's longest words
+#: do not fit side by side [characters].
+_LONG_WORD_CHARACTERS = 14
+
+
 def column_widths(rows) -> list[float]:
     """Column widths [% of the table] for the PDF's fixed table layout, from the text of
     ``rows`` (the header among them), as CSS's automatic layout would share them out: each
@@ -67,6 +72,10 @@ def column_widths(rows) -> list[float]:
     most = [max(n, min(80, max(len(text) for text in column)))
             for n, column in zip(least, columns, strict=True)]
     line = max(_PRINT_LINE_CHARACTERS - _CELL_PADDING_CHARACTERS * len(columns), len(columns))
+    if sum(least) > line:
+        # the longest words do not fit side by side: let the long names (identifiers) break,
+        # so that the short words of the other columns ("known gap") stay whole
+        least = [min(n, _LONG_WORD_CHARACTERS) for n in least]
     if sum(most) <= line:
         widths = [float(m) for m in most]
     elif sum(least) >= line:

@@ -4,6 +4,7 @@ events, and the static and dynamic stability of every configuration that flies."
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
@@ -14,7 +15,9 @@ from aerorep.report.flight_section import (
     lowest_damping_in_window,
     margin_with_cp_error,
     stability_window,
+    window_edge_words,
 )
+from aerorep.results import TABLE_MACH
 
 
 def stack_summary(stack_results) -> dict:
@@ -48,11 +51,14 @@ def stack_damping_in_window(stack_results, fraction: float):
     for c in stack_results.configurations:
         lowest = lowest_damping_in_window(c.stability, window.end)
         if lowest is not None and (best is None or lowest[0] < best[0]):
-            best = (*lowest, c.index + 1)
+            best = (*lowest, c)
     if best is None:
         return None
+    history = best[2].stability.history
     return best[0], (f"{window.words()}; found at t = {best[1]:.3g} s, configuration "
-                     f"{best[2]}")
+                     f"{best[2].index + 1}"
+                     + window_edge_words(history.time_s, history.damping_ratio, best[1],
+                                         window.end, "min", "ζ"))
 
 
 def _clean(value):
@@ -61,7 +67,6 @@ def _clean(value):
 
 
 def stack_section(stack_results) -> list:
-    stack, flight = stack_results.stack, stack_results.flight
     items: list = []
     rows = []
     for c in stack_results.configurations:
@@ -76,18 +81,9 @@ def stack_section(stack_results) -> list:
         "lowest damping ratio (14.3-8)",
         ("#", "configuration", "length [m]", "mass at ignition [kg]", "motor",
          "margin start [cal]", "min [cal]", "max [cal]", "ζ min"), tuple(rows)))
-    ev_rows = []
-    for k, events in enumerate(flight.stage_events):
-        for name in ("ignition", "burnout", "separation"):
-            row = events.get(name)
-            if row:
-                ev_rows.append((f"stage {k + 1} ({stack.stages[k].name}) {name}",
-                                fmt(row["time_s"], 4), fmt(row.get("altitude_m"), 5),
-                                fmt(row.get("speed_m_s"), 4), fmt(row.get("mach"), 3)))
-    ev_rows.sort(key=lambda r: float(r[1]) if r[1].replace(".", "", 1).isdigit() else 0.0)
-    items.append(Table("Staging events in time order (stage 1 is the upper stage)",
-                       ("event", "time [s]", "altitude [m]", "speed [m/s]", "Mach"),
-                       tuple(ev_rows)))
+    items.extend(stack_configuration_tables(stack_results))
+    items.append(Row("Staging events", "ignition, burnout and separation of every stage are "
+                     "in the events table of section 'Flight'"))
     curves = []
     for c in stack_results.configurations:
         if c.flight is None:
@@ -115,7 +111,8 @@ def stack_section(stack_results) -> list:
         prow = tuple((name.replace("_", " "), fmt(p["time_s"], 3),
                       fmt(p["natural_frequency_rad_s"], 4), fmt(p["damping_ratio"], 3),
                       fmt(p["damping_ratio_with_normal_force"], 3), fmt(p["time_to_half_s"], 3),
-                      fmt(p["period_s"], 3)) for name, p in c.stability.points.items())
+                      fmt(p["period_s"], 3)) for name, p in sorted(
+                          c.stability.points.items(), key=lambda item: item[1]["time_s"]))
         items.append(Table(f"Configuration {c.index + 1}: short-period mode",
                            ("point", "time [s]", "ω_n [rad/s]", "ζ (14.3-8)", "ζ with Z_α",
                             "t½ [s]", "period [s]"), prow))
@@ -128,3 +125,124 @@ def stack_section(stack_results) -> list:
                      "moved to the new cg); a coast between separation and ignition; the spent "
                      "stages' own flights are not followed"))
     return items
+
+
+# ------------------------------------------------------------ the stack in the other sections
+def stage_motors(stack_results) -> list[dict]:
+    """summary.json ``motors``: every stage's motor in firing order, with the staged
+    flight's ignition and burnout times [s from lift-off] (None where not reached)."""
+    stack, flight = stack_results.stack, stack_results.flight
+    out = []
+    for stage in sorted(stack.stages, key=lambda s: stack.times.ignition[s.index]):
+        motor = stage.propulsion.motor
+        events = flight.stage_events[stage.index] if stage.index < len(flight.stage_events) \
+            else {}
+        out.append({
+            "stage": stage.index + 1, "stage_name": stage.name,
+            "designation": motor.designation, "file": os.path.basename(motor.source or ""),
+            "total_impulse_n_s": motor.total_impulse, "burn_time_s": motor.burn_time,
+            "propellant_mass_kg": motor.propellant_mass,
+            "specific_impulse_s": motor.specific_impulse,
+            "ignition_time_s": events.get("ignition", {}).get("time_s"),
+            "burnout_time_s": events.get("burnout", {}).get("time_s"),
+        })
+    return out
+
+
+def stack_motor_items(stack_results) -> list:
+    """Section "Motor" of a multi-stage vehicle: every stage's motor and its thrust over
+    the staged flight's clock."""
+    motors = stage_motors(stack_results)
+    stages = {s.index + 1: s for s in stack_results.stack.stages}
+    rows = []
+    for m in motors:
+        prop = stages[m["stage"]].propulsion
+        rows.append((f"{m['stage']} ({m['stage_name']})", m["designation"] or "—",
+                     m["file"] or "—", fmt(m["total_impulse_n_s"]), fmt(m["burn_time_s"]),
+                     fmt(prop.motor.average_thrust), fmt(m["propellant_mass_kg"]),
+                     fmt(m["specific_impulse_s"]), fmt(m["ignition_time_s"], 4),
+                     fmt(m["burnout_time_s"], 4)))
+    total = sum(m["total_impulse_n_s"] for m in motors)
+    table = Table(f"Motors in firing order: {fmt(total)} N s in all. Ignition and burnout "
+                  "from lift-off, as flown", (
+                      "stage", "motor", "file", "total impulse [N s]", "burn time [s]",
+                      "average thrust [N]", "propellant [kg]", "I_sp [s]", "ignition [s]",
+                      "burnout [s]"), tuple(rows))
+    curves = []
+    for m in motors:
+        motor = stages[m["stage"]].propulsion.motor
+        t0 = m["ignition_time_s"]
+        if t0 is None:
+            continue
+        t = np.union1d(np.linspace(0.0, motor.burn_time * 1.05, 300), motor.time)
+        curves.append((f"stage {m['stage']}: {motor.designation or 'motor'}", t0 + t,
+                       motor.thrust_at(t)))
+    items: list = [table]
+    if curves:
+        fig = figures.xy_lines([("time from lift-off [s]", "thrust [N]", curves, [])],
+                               height=2.6)
+        items.append(FigureData("thrust", "Thrust of every stage's motor against the staged "
+                                "flight's time (each curve from its ignition).",
+                                figures.to_svg(fig)))
+    return items
+
+
+def stack_configuration_tables(stack_results) -> list:
+    """Mass and aerodynamics of every configuration that flies, each in its own calibres
+    (the sections before this one describe configuration 1, the whole stack)."""
+    from aerorep.aero.drag import drag_coefficients
+    from aerorep.vehicle.mass import mass_properties
+
+    mass_rows, aero_rows = [], []
+    for c in stack_results.configurations:
+        v = c.vehicle
+        burn = v.motor.burn_time
+        mp = mass_properties(v, np.array([0.0, burn]))
+        mass_rows.append((str(c.index + 1), fmt(v.reference_diameter * 1e3, 4),
+                          fmt(v.dry.mass, 4), fmt(float(mp.mass[0]), 4), fmt(float(mp.mass[1]), 4),
+                          fmt(float(mp.cg[0]), 4), fmt(float(mp.cg[1]), 4),
+                          fmt(float(mp.pitch_inertia[0]), 4)))
+        frame = c.coefficients.frame
+        zero = frame[frame["alpha"] == 0.0]
+        # the table's Mach numbers up to the first at or above the fastest it flies
+        flown = (float(c.flight.frame["mach"].max()) if c.flight is not None
+                 else float(zero["mach"].max()))
+        table_mach = [m for m in TABLE_MACH if zero["mach"].min() <= m <= zero["mach"].max()]
+        reached = [m for m in table_mach if m >= flown]
+        table_mach = [m for m in table_mach if m < flown] + reached[:1]
+        cd0 = (drag_coefficients(v, np.array(table_mach)).frame["CD0"].to_numpy()
+               if v.drag is None else v.drag.cd_at(np.array(table_mach)))
+        for m, cd in zip(table_mach, cd0):
+            row = zero.iloc[int(np.argmin(np.abs(zero["mach"].to_numpy() - m)))]
+            margin = (row["x_np"] - float(mp.cg[0])) / v.reference_diameter
+            aero_rows.append((str(c.index + 1), fmt(m, 3), fmt(row["CN_alpha"], 4),
+                              fmt(row["x_np"], 4), fmt(margin, 3), fmt(float(cd), 3)))
+    return [
+        Table("Mass of every configuration: dry mass (the spent stages gone; for a lower "
+              "configuration the stages above it count with their propellant, as the "
+              "Mass section's dry mass does), mass, cg and pitch inertia at its motor's "
+              "ignition and burnout",
+              ("#", "d_ref [mm]", "dry [kg]", "mass at ignition [kg]", "at burnout [kg]",
+               "cg at ignition [m]", "at burnout [m]", "I_yy at ignition [kg m²]"),
+              tuple(mass_rows)),
+        Table("Aerodynamics of every configuration at α = 0 on its own reference area "
+              "(section 'Normal force and centre of pressure' gives the methods), up to the "
+              "first Mach number at or above the fastest it flies: C_N_α, the neutral point, "
+              "the margin about the cg at its ignition in its own calibres, and the zero-lift "
+              "drag power off at the launch site's Reynolds number",
+              ("#", "Mach", "C_N_α [1/rad]", "x_np [m]", "margin at ignition [cal]", "C_D0"),
+              tuple(aero_rows)),
+    ]
+
+
+def stack_input_files(stack_results) -> list[dict]:
+    """summary.json ``input_files`` of a multi-stage vehicle: the stages file and every
+    configuration's motor and drag files, each once, with its SHA-256."""
+    from aerorep.report.context import input_files
+
+    out: list[dict] = []
+    for c in stack_results.configurations:
+        for entry in input_files(c.vehicle):
+            if entry not in out:
+                out.append(entry)
+    return out

@@ -103,11 +103,14 @@ def flight_samples(flight, table) -> pd.DataFrame:
 
 
 def stability_along_flight(vehicle, flight, table, *,
-                           initial_roll_rate_rad_s: float = 0.0) -> FlightStability:
+                           initial_roll_rate_rad_s: float = 0.0,
+                           extra_points: dict | None = None) -> FlightStability:
     """Short-period modes and roll resonance over the flight (see the module notes).
 
     ``initial_roll_rate_rad_s``: the roll rate at the first free-flight sample (0 off the
-    rail; a stage's upper configuration takes over the stack's spin at separation)."""
+    rail; a stage's upper configuration takes over the stack's spin at separation).
+    ``extra_points``: more named points {name: time [s]} for ``points``, after those of
+    :data:`POINTS` (a stage's separation and ignition)."""
     samples = flight_samples(flight, table)
     history = short_period_history(
         samples, reference_area_m2=vehicle.reference_area,
@@ -150,10 +153,12 @@ def stability_along_flight(vehicle, flight, table, *,
         for c in crossings:
             c["dynamic_pressure_pa"] = float(np.interp(c["time_s"], samples["time_s"], qbar))
     points = {}
-    for name in POINTS:
-        if name not in flight.events:
-            continue
-        t = float(flight.events[name]["time_s"])
+    times = {name: float(flight.events[name]["time_s"]) for name in POINTS
+             if name in flight.events}
+    times.update({name: float(t) for name, t in (extra_points or {}).items()})
+    if not len(history.time_s):
+        times = {}
+    for name, t in times.items():
         t = min(max(t, float(history.time_s[0])), float(history.time_s[-1]))
         modes = history.at(t)
         full = _modes_with_normal_force(history, t)

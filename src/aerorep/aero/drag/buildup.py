@@ -195,14 +195,14 @@ def drag_coefficients(vehicle: Vehicle, mach, reynolds_per_metre=None, *, alpha=
             cols[name] = transonic.bridged_through_sonic(
                 lambda x, p=part: forebody.tangent_cone_wave_drag(p, x, s_ref),
                 forebody.sonic_pressure_drag_hoerner(part, s_ref), m, m_dd, m_s)
-            comps.append((name, f"shoulder (body part {i}) wave drag",
+            comps.append((name, f"shoulder (body part {i + 1}) wave drag",
                           "tangent-cone, Taylor-Maccoll; Hoerner sonic value, transonic "
                           "bridge"))
         else:
             name = f"CD_pressure_boattail_{i}"
             cols[name] = forebody.boattail_pressure_drag_hoerner(cb, length, r_f, r_a, s_ref)
             lip = " (with the lip behind it)" if len(idx) > 1 else ""
-            comps.append((name, f"boattail (body part {i}){lip} pressure drag",
+            comps.append((name, f"boattail (body part {i + 1}){lip} pressure drag",
                           "base-drag scaling of Hoerner's boattail data (OpenRocket)"))
 
     # fins -----------------------------------------------------------------------------
@@ -225,14 +225,19 @@ def drag_coefficients(vehicle: Vehicle, mach, reynolds_per_metre=None, *, alpha=
                       "Hoerner blunt-edge and 2-D base drag, independence principle"))
 
     # base and induced -------------------------------------------------------------------
+    method = "Hoerner ch. 3 eq. 27 to M^8 rise, 0.25/M (Fleeman)"
     if power_on:
         de = getattr(vehicle.propulsion, "nozzle_exit_diameter", None)
         share = base_drag.power_on_base_fraction(2.0 * base_radius, de)
+        method += ("; the jet's area removed (nozzle exit "
+                   + (f"{de * 1e3:.4g} mm" if de is not None else
+                      f"assumed {base_drag.DEFAULT_NOZZLE_FRACTION:g} of the base diameter")
+                   + ")")
     else:
         share = 1.0
     cols["CD_base"] = cb * share * base_area / s_ref
     comps.append(("CD_base", "base drag" + (" (power on)" if power_on else " (power off)"),
-                  "Hoerner ch. 3 eq. 27 to M^8 rise, 0.25/M (Fleeman); jet area removed"))
+                  method))
     if cn is not None:
         cn_arr = np.ravel(np.broadcast_to(np.asarray(cn, dtype=float), m.shape))
     elif np.any(a != 0.0):
