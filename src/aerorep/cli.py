@@ -150,6 +150,19 @@ def _cmd_coefficients(args) -> int:
     return EXIT_OK
 
 
+def _vehicle_or_stack(path: Path):
+    """The vehicle of ``path``, or its Stack when its ``stages:`` key is one the cheap
+    line test of :func:`aerorep.io.stages_yaml.is_multistage` missed (flow style, quoted)."""
+    from aerorep.errors import MultistageFileError
+    from aerorep.io.stages_yaml import load_stack
+    from aerorep.io.vehicle_yaml import load_vehicle
+
+    try:
+        return load_vehicle(path)
+    except MultistageFileError:
+        return load_stack(path)
+
+
 def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
     """A vehicle from a vehicle file, or from an OpenRocket design through the importer.
 
@@ -159,6 +172,8 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
     """
     from aerorep.io.vehicle_yaml import load_vehicle
 
+    _check_motor_dirs(motor_dirs)
+
     if path.suffix.lower() != ".ork":
         from aerorep.io.stages_yaml import is_multistage, load_stack
 
@@ -166,7 +181,7 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
             print(f"aerorep: {path.name}: warning: --motor-dir is ignored: it is for OpenRocket "
                   ".ork designs; a vehicle file names its motor with motor.thrust_curve or "
                   "motor.motor_folder", file=sys.stderr)
-        vehicle = load_stack(path) if is_multistage(path) else load_vehicle(path)
+        vehicle = load_stack(path) if is_multistage(path) else _vehicle_or_stack(path)
         return (vehicle, None) if with_import else vehicle
     import re
     import tempfile
@@ -234,7 +249,18 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
             print(f"aerorep: {path.name}: warning: {warning}", file=sys.stderr)
         if vehicle is None:
             yaml_path.write_text(yaml_text, encoding="utf-8")
-            vehicle = load_vehicle(yaml_path)
+            from aerorep.errors import InputError
+
+            try:
+                vehicle = load_vehicle(yaml_path)
+            except InputError as exc:
+                if exc.file is None or Path(exc.file) != yaml_path:
+                    raise
+                # name the design, not the temporary vehicle file the user never sees
+                raise type(exc)(
+                    f"the vehicle file imported from it (line {exc.line}, as `aerorep import` "
+                    f"writes it) has {exc.key or 'a value'} that {exc.problem}", file=path,
+                    expected=exc.expected) from None
     return (vehicle, imported) if with_import else vehicle
 
 
@@ -255,13 +281,47 @@ def _configuration(vehicle, number: int):
     return vehicle.configurations[number - 1]
 
 
-def _cmd_import(args) -> int:
+def _check_output_file(out: Path, inputs, *, force: bool | None, option: str,
+                       renames: bool = True) -> None:
+    """Refuse an output file that would replace an input or that lies in a missing folder;
+    one written by renaming a temporary file over it (``renames``) must not be a device,
+    fifo, link or folder either (a ``--csv /dev/stdout`` is written to, not replaced);
+    with ``force`` False, also one that exists."""
     from aerorep.errors import InputError
+
+    if not out.parent.is_dir():
+        raise InputError(f"is in {out.parent}, which is not an existing folder", file=out,
+                         key=option, expected="a file in an existing folder")
+    if out.exists() or out.is_symlink():
+        for given in inputs:
+            if Path(given).exists() and out.exists() and os.path.samefile(out, given):
+                raise InputError("is an input of this command; it would be overwritten",
+                                 file=out, key=option, expected="another output file")
+        if renames and (out.is_symlink() or not out.is_file()):
+            raise InputError("exists and is not a regular file (a folder, device, fifo or "
+                             "link), which aerorep does not replace", file=out, key=option,
+                             expected="a new file or a regular one")
+        if force is False:
+            raise InputError("exists; give --force to replace it", file=out)
+
+
+def _check_motor_dirs(motor_dirs) -> None:
+    from aerorep.errors import InputError
+
+    for folder in motor_dirs:
+        if not Path(folder).is_dir():
+            raise InputError("is not an existing folder", file=folder, key="--motor-dir",
+                             expected="a folder of .eng or .rse motor files")
+
+
+def _cmd_import(args) -> int:
     from aerorep.io.ork import import_ork
 
     out = args.output
-    if out is not None and out.exists() and not args.force:
-        raise InputError("exists; give --force to replace it", file=out)
+    _check_motor_dirs(args.motor_dir)
+    if out is not None:
+        _check_output_file(out, [args.design, *args.motor_dir], force=args.force,
+                           option="-o")
     imported = import_ork(args.design, motor_dirs=tuple(args.motor_dir) + (args.design.parent,),
                           yaml_dir=None if out is None else out.parent)
     for warning in imported.warnings:
@@ -280,9 +340,17 @@ def _cmd_study(args) -> int:
     from aerorep.results import zero_lift_drag_function
     from aerorep.studies.drag_loss import parse_range, vehicle_drag_loss_study
 
+    from aerorep.vehicle.stack import Stack
+
     vehicle = _load(args.vehicle, args.motor_dir)
     psi0 = parse_range(args.psi0, option="--psi0")
     k = parse_range(args.K, option="--K")
+    check_study_grid(psi0, k)
+    if isinstance(vehicle, Stack):
+        print(f"aerorep: {args.vehicle.name}: note: the drag-loss study of a multi-stage "
+              "vehicle is of configuration 1, the whole stack on the first motor with the "
+              "upper stages as inert mass (as in its report)", file=sys.stderr)
+        vehicle = vehicle.configurations[0]
     study = vehicle_drag_loss_study(vehicle, zero_lift_drag_function(vehicle), psi0=psi0,
                                     K_m2_per_MN=k)
     data = study.to_json_dict()
@@ -298,28 +366,55 @@ def _cmd_study(args) -> int:
     return EXIT_OK
 
 
+#: Most points of a drag-loss study's psi0 x K grid (about 0.2 ms each).
+MAX_STUDY_POINTS = 50_000
+#: Largest drag parameter K a study takes [m^2/MN] (a 20 g model rocket on an 18 mm body
+#: has about 1300).
+MAX_STUDY_K = 1e5
+
+
+def check_study_grid(psi0, k) -> None:
+    """Refuse a drag-loss grid with more than :data:`MAX_STUDY_POINTS` points, or a K
+    beyond :data:`MAX_STUDY_K`."""
+    from aerorep.errors import InputError
+
+    if psi0.size * k.size > MAX_STUDY_POINTS:
+        raise InputError(f"with --K makes a grid of {psi0.size} x {k.size} = "
+                         f"{psi0.size * k.size} points", key="--psi0",
+                         expected=f"at most {MAX_STUDY_POINTS} points in all")
+    if float(psi0.min()) <= 0.0:
+        raise InputError(f"starts at {float(psi0.min()):g}", key="--psi0",
+                         expected="thrust-to-weight ratios above 0, e.g. 1.5:10:40")
+    if float(k.min()) < 0.0:
+        raise InputError(f"starts at {float(k.min()):g} m^2/MN", key="--K",
+                         expected="drag parameters K of 0 or more, e.g. 0:30:8")
+    if float(k.max()) > MAX_STUDY_K:
+        raise InputError(f"reaches {float(k.max()):.4g} m^2/MN", key="--K",
+                         expected=f"a drag parameter K of at most {MAX_STUDY_K:g} m^2/MN")
+
+
 def _cmd_fly(args) -> int:
     """Fly the vehicle and print the flight's summary (the summary.json flight keys)."""
-    from aerorep.report.flight_section import flight_summary
-
-    if args.vehicle.suffix.lower() != ".ork":
-        from aerorep.io.stages_yaml import is_multistage
-
-        if is_multistage(args.vehicle):
-            from aerorep.io.stages_yaml import load_stack
-            from aerorep.results_stack import compute_stack_results
-
-            stacked = compute_stack_results(load_stack(args.vehicle))
-            data = {k: _json_number(v) for k, v in stacked.summary().items()}
-            if args.csv is not None:
-                stacked.flight.to_csv(args.csv)
-            print(json.dumps(data, indent=1) if args.format == "json" else _text(data))
-            return EXIT_OK
     import dataclasses
 
+    from aerorep.report.flight_section import flight_summary
+    from aerorep.vehicle.stack import Stack
+
+    if args.csv is not None:
+        _check_output_file(args.csv, [args.vehicle], force=None, option="--csv",
+                           renames=False)
+    vehicle = _load(args.vehicle, args.motor_dir)
+    if isinstance(vehicle, Stack):
+        from aerorep.results_stack import compute_stack_results
+
+        stacked = compute_stack_results(vehicle, wind=not args.no_wind)
+        data = {k: _json_number(v) for k, v in stacked.summary().items()}
+        if args.csv is not None:
+            stacked.flight.to_csv(args.csv)
+        print(json.dumps(data, indent=1) if args.format == "json" else _text(data))
+        return EXIT_OK
     from aerorep.results import compute_results
 
-    vehicle = _load(args.vehicle, args.motor_dir)
     if args.no_wind:
         env = vehicle.environment
         vehicle = dataclasses.replace(vehicle, environment=dataclasses.replace(
@@ -374,11 +469,13 @@ def _cmd_motor(args) -> int:
     else:
         for key, value in info.items():
             print(f"{key:22s} {value:.6g}" if isinstance(value, float) else f"{key:22s} {value}")
-    from aerorep.io.vehicle_yaml import MAX_SPECIFIC_IMPULSE
+    from aerorep.io.vehicle_yaml import MAX_SPECIFIC_IMPULSE, MIN_SPECIFIC_IMPULSE
 
-    if not motor.specific_impulse <= MAX_SPECIFIC_IMPULSE:
+    if not MIN_SPECIFIC_IMPULSE <= motor.specific_impulse <= MAX_SPECIFIC_IMPULSE:
+        side = "above" if motor.specific_impulse > MAX_SPECIFIC_IMPULSE else "below"
+        bound = MAX_SPECIFIC_IMPULSE if side == "above" else MIN_SPECIFIC_IMPULSE
         print(f"aerorep: {args.file}: warning: a specific impulse of "
-              f"{motor.specific_impulse:.4g} s is above {MAX_SPECIFIC_IMPULSE:g} s; a vehicle "
+              f"{motor.specific_impulse:.4g} s is {side} {bound:g} s; a vehicle "
               "file with this motor is refused (check the thrust points and the propellant "
               "mass in the header)", file=sys.stderr)
     return EXIT_OK

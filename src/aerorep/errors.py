@@ -75,6 +75,11 @@ def _rebuild_input_error(cls, problem, file, key, line, expected):
     return cls(problem, file=file, key=key, line=line, expected=expected)
 
 
+class MultistageFileError(InputError):
+    """A ``stages:`` file given where one vehicle is read: the loaders that take both
+    (:func:`aerorep.load`, the CLI's) read it as a stack instead."""
+
+
 class MotorFileError(InputError):
     """A motor file (RASP ``.eng``) that cannot be read."""
 

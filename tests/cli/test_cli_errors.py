@@ -47,6 +47,17 @@ BAD = [
      "mass.dry_cg", "appears twice"),
     ("power-tower", swapped("dry_mass: 45 g", "dry_mass: 9**9**9 g"), "mass.dry_mass",
      "cannot read"),
+    # passed check, then failed in flight without a key, or flew silently wrong (fuzzing)
+    ("huge-dry-mass", swapped("dry_mass: 45 g", "dry_mass: 1e308 kg"), "mass.dry_mass",
+     "up to 1e+07 kg"),
+    ("huge-inertia", swapped("dry_pitch_inertia: 2.9e-4 kg m^2",
+                             "dry_pitch_inertia: 1e308 kg m^2"), "mass.dry_pitch_inertia",
+     "which no mass on the vehicle reaches"),
+    ("tiny-specific-impulse", swapped("propellant_mass: 10.8 g", "propellant_mass: 5 kg"),
+     "motor.propellant_mass", "a specific impulse of 30 to 1000 s"),
+    ("instant-burn", swapped("thrust: 5.4 N\n  burn_time: 1.85 s",
+                             "thrust: 1e6 N\n  burn_time: 1e-5 s"), "motor.burn_time",
+     "at least 1 ms"),
 ]
 
 
@@ -237,3 +248,108 @@ def test_dispersion_does_not_write_into_a_folder_of_other_files(tmp_path):
     assert result.returncode == 2
     assert "holds other files (notes.txt)" in result.stderr
     assert sorted(p.name for p in folder.iterdir()) == ["notes.txt"]
+
+
+# ---------------------------------------------------------------- second fuzzing round
+ORK = ROOT / "tests" / "data" / "openrocket-examples"  # OpenRocket's examples (SOURCE.md)
+SIMPLE_ORK = ORK / "A simple model rocket.ork"
+
+
+def test_drag_loss_study_of_a_stages_file_is_of_configuration_1():
+    # was "internal error: 'Stack' object has no attribute 'drag'"
+    result = run("study", "drag-loss", str(VEHICLES / "two_stage.yaml"), "--format", "json",
+                 "--psi0", "2:10:3", "--K", "0:30:2")
+    assert result.returncode == 0, result.stderr
+    assert "configuration 1, the whole stack on the first motor" in result.stderr
+    assert json.loads(result.stdout)["K_m2_per_MN"] == [0.0, 30.0]
+
+
+@pytest.mark.parametrize("options, words", [
+    (["--psi0", "1.5:10:2000", "--K", "0:30:2000"], "--psi0: with --K makes a grid of"),
+    (["--psi0", "0:10:5"], "--psi0: starts at 0"),
+    (["--K", "-5"], "--K: starts at -5 m^2/MN"),
+    (["--K", "0:1e9:3"], "--K: reaches 1e+09 m^2/MN"),
+], ids=["grid-too-large", "zero-psi0", "negative-K", "huge-K"])
+def test_drag_loss_study_options_name_the_option(options, words):
+    result = run("study", "drag-loss", str(GOOD), *options)
+    assert result.returncode == 2, result.stderr
+    assert words in result.stderr
+
+
+def test_output_files_never_replace_an_input_or_a_special_file(tmp_path):
+    vehicle = tmp_path / "v.yaml"
+    vehicle.write_text(good_text(), encoding="utf-8")
+    before = vehicle.read_bytes()
+    result = run("fly", str(vehicle), "--csv", str(vehicle))
+    assert result.returncode == 2
+    assert "--csv: is an input of this command" in result.stderr
+    assert vehicle.read_bytes() == before
+    missing = run("fly", str(vehicle), "--csv", str(tmp_path / "nope" / "t.csv"))
+    assert missing.returncode == 2 and "not an existing folder" in missing.stderr
+
+
+def test_import_output_checks(tmp_path):
+    design = tmp_path / "simple.ork"
+    design.write_bytes(SIMPLE_ORK.read_bytes())
+    itself = run("import", str(design), "-o", str(design), "--force")
+    assert itself.returncode == 2 and "is an input of this command" in itself.stderr
+    assert design.read_bytes() == SIMPLE_ORK.read_bytes()
+    nowhere = run("import", str(design), "-o", str(tmp_path / "no" / "dir" / "x.yaml"))
+    assert nowhere.returncode == 2 and "not an existing folder" in nowhere.stderr
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    special = run("import", str(design), "-o", str(fifo), "--force")
+    assert special.returncode == 2 and "is not a regular file" in special.stderr
+    assert fifo.is_fifo()
+    no_dir = run("import", str(design), "--motor-dir", str(tmp_path / "absent"))
+    assert no_dir.returncode == 2
+    assert "--motor-dir: is not an existing folder" in no_dir.stderr
+
+
+def test_motor_command_refuses_a_device():
+    # /dev/zero has size 0 on disk: it was read until memory ran out
+    result = run("motor", "/dev/zero", timeout=60)
+    assert result.returncode == 2
+    assert "/dev/zero: is not a regular file" in result.stderr
+
+
+def test_bad_ork_value_is_named_in_the_design_not_a_temporary_file(tmp_path):
+    import zipfile
+
+    with zipfile.ZipFile(SIMPLE_ORK) as source:
+        xml = source.read("rocket.ork").decode("utf-8")
+    assert xml.count("<height>0.03<") == 1
+    design = tmp_path / "huge-fins.ork"
+    with zipfile.ZipFile(design, "w") as target:
+        target.writestr("rocket.ork", xml.replace("<height>0.03<", "<height>1000<"))
+    result = run("coefficients", str(design), "--mach", "0.3")
+    assert result.returncode == 2, result.stderr
+    assert f"error: {design}: the vehicle file imported from it" in result.stderr
+    assert "fins[0].span" in result.stderr and "aerorep-ork-" not in result.stderr
+
+
+def test_stages_file_in_flow_style_is_a_stack(tmp_path):
+    import shutil
+
+    import yaml
+
+    shutil.copytree(VEHICLES / "motors", tmp_path / "motors")
+    data = yaml.safe_load((VEHICLES / "two_stage.yaml").read_text(encoding="utf-8"))
+    flow = tmp_path / "flow.yaml"
+    flow.write_text(yaml.safe_dump(data, default_flow_style=True), encoding="utf-8")
+    result = run("check", str(flow))
+    assert result.returncode == 0, result.stderr
+    assert "2 stages" in result.stdout
+    refused = run("diff", str(VEHICLES / "two_stage.yaml"), str(VEHICLES / "two_stage.yaml"),
+                  "-o", str(tmp_path / "d"))
+    assert refused.returncode == 2
+    assert "expected a single-stage vehicle file" in refused.stderr
+
+
+def test_fly_flies_a_multi_stage_openrocket_design():
+    # was "internal error: 'Stack' object has no attribute 'motor'"
+    result = run("fly", str(ORK / "Two stage high power rocket.ork"), "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["configurations_flown"] == 2
+    assert data["apogee_m"] > 0

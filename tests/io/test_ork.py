@@ -564,3 +564,17 @@ def test_an_empty_fin_set_is_left_out_with_a_warning(tmp_path, shapes):
     fewer = load_vehicle(tmp_path / "v.yaml").fins
     assert len(fewer) == len(load_vehicle(tmp_path / "s.yaml").fins) - 1
     assert all(f.count >= 1 for f in fewer)
+
+
+def test_a_delay_that_is_not_a_number_is_warned_of_not_silently_zero(tmp_path):
+    """Fuzzing: a NaN or negative stage ignition delay became 0 s without a word."""
+    with zipfile.ZipFile(EXAMPLES / "Two stage high power rocket.ork") as source:
+        xml = source.read("rocket.ork").decode("utf-8")
+    assert "<ignitiondelay>0.0</ignitiondelay>" in xml
+    design = tmp_path / "nan-delay.ork"
+    with zipfile.ZipFile(design, "w") as target:
+        target.writestr("rocket.ork", xml.replace("<ignitiondelay>0.0</ignitiondelay>",
+                                                  "<ignitiondelay>NaN</ignitiondelay>"))
+    imp = import_ork(design)
+    words = list(imp.warnings) + list(getattr(imp, "stages_warnings", ()) or ())
+    assert any("ignition: delay 'NaN' is not a number of seconds" in w for w in words), words

@@ -259,6 +259,9 @@ def read_motor_file_bytes(path, kind: str, max_bytes: int) -> bytes:
         if path.is_dir():
             raise MotorFileError("is a directory, not a motor file", file=name, expected=kind)
         size = path.stat().st_size
+        if not path.is_file():  # a device or fifo: its size says nothing of what it yields
+            raise MotorFileError("is not a regular file (a device or fifo)", file=name,
+                                 expected=kind)
     except FileNotFoundError:
         raise MotorFileError("motor file not found", file=name,
                              expected=f"the path of an existing {kind.removeprefix('a ')}") from None
@@ -269,7 +272,12 @@ def read_motor_file_bytes(path, kind: str, max_bytes: int) -> bytes:
         raise MotorFileError(f"file too large ({size} bytes); refusing to read it", file=name,
                              expected=f"{kind} under {max_bytes} bytes")
     try:
-        return path.read_bytes()
+        with path.open("rb") as handle:  # at most one byte more than allowed
+            data = handle.read(max_bytes + 1)
     except OSError as exc:
         raise MotorFileError(f"cannot read the motor file ({exc.strerror or exc})",
                              file=name) from None
+    if len(data) > max_bytes:  # it grew since its size was read
+        raise MotorFileError(f"file too large (over {max_bytes} bytes); refusing to read it",
+                             file=name, expected=f"{kind} under {max_bytes} bytes")
+    return data

@@ -24,4 +24,9 @@ def load(path: str | Path, *, motor_dirs=()):
         return _load(path, motor_dirs)
     if is_multistage(path):
         return load_stack(path)
-    return load_vehicle(path)
+    from aerorep.errors import MultistageFileError
+
+    try:
+        return load_vehicle(path)
+    except MultistageFileError:  # a stages: key the line test missed (flow style, quoted)
+        return load_stack(path)

@@ -1669,15 +1669,29 @@ def _seconds(text: str | None) -> float | None:
     return value if math.isfinite(value) and 0.0 <= value <= 600.0 else None
 
 
-def _stage_separation(snode: _Node, config: str | None) -> tuple[str, float]:
+def _delay(text: str | None, what: str, warn) -> float:
+    """A delay [s] of the file: 0 when it gives none; 0 with a warning when its text is not
+    a number of seconds from 0 to 600."""
+    if text is None or not text.strip():
+        return 0.0
+    value = _seconds(text)
+    if value is None:
+        warn(f"{what}: delay {text.strip()!r} is not a number of seconds from 0 to 600; "
+             "0 s used")
+        return 0.0
+    return value
+
+
+def _stage_separation(snode: _Node, config: str | None, warn=lambda text: None,
+                      what: str = "stage separation") -> tuple[str, float]:
     """(event, delay [s]) of a stage's separation in the selected configuration."""
     el = snode.el
     for sc in el.findall("separationconfiguration"):
         if sc.get("configid") == config:
             return ((sc.findtext("separationevent") or "burnout").strip().lower(),
-                    _seconds(sc.findtext("separationdelay")) or 0.0)
+                    _delay(sc.findtext("separationdelay"), what, warn))
     return ((el.findtext("separationevent") or "burnout").strip().lower(),
-            _seconds(el.findtext("separationdelay")) or 0.0)
+            _delay(el.findtext("separationdelay"), what, warn))
 
 
 def _stage_motor_spec(state: _State, motor: OrkMotor | None, sname: str, x_fore: float,
@@ -1793,7 +1807,9 @@ def _write_stages_yaml(text: str, state: _State, parts, stages, stage_nodes, mot
     stage_items[0]["mass"] = single["mass"]
     stage_items[0]["motor"] = single["motor"]
     n = len(stages)
-    seps = [None] + [_stage_separation(stage_nodes[s][1], state.config) for s in range(1, n)]
+    seps = [None] + [_stage_separation(stage_nodes[s][1], state.config, warn,
+                                       f"stage {s + 1} {stages[s].name!r} separation")
+                     for s in range(1, n)]
     stage_motor = [next((mo for mo in motors if mo.stage == s), None) for s in range(n)]
     for s in range(1, n):
         st = stages[s]
@@ -1866,7 +1882,8 @@ def _write_stages_yaml(text: str, state: _State, parts, stages, stage_nodes, mot
         if upper is not None:
             ig_event, _, rest = upper.ignition.partition(" + ")
             ig_event = ig_event.strip().lower()
-            ig_delay = _seconds(rest.replace(" s", "")) or 0.0
+            ig_delay = _delay(rest.replace(" s", ""), f"stage {s} {stages[s - 1].name!r} "
+                              "ignition", warn)
         # ignition of the stage above, after the burnout of this one [s]
         if ig_event == "burnout":
             ignition = ig_delay

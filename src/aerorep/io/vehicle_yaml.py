@@ -57,6 +57,13 @@ MAX_SPAN_DIAMETERS = 50.0
 #: Largest specific impulse [s] of a motor, thrust curve or constant thrust (solid and
 #: hybrid motors: 150 to 300 s; liquid bipropellants up to about 460 s).
 MAX_SPECIFIC_IMPULSE = 1000.0
+#: Smallest specific impulse [s] (black powder gives about 80 s; below this the
+#: propellant mass does not belong to the thrust curve).
+MIN_SPECIFIC_IMPULSE = 30.0
+#: Largest dry mass [kg] (a Saturn V's is about 2e5 kg).
+MAX_DRY_MASS = 1e7
+#: Shortest burn [s] (the shortest model-rocket motors burn about 0.1 s).
+MIN_BURN_TIME = 1e-3
 #: Most body parts accepted.
 MAX_BODY_PARTS = 200
 #: Default surface roughness, OpenRocket's "smooth paint" finish [m].
@@ -112,9 +119,13 @@ def vehicle_from_data(path: Path, data, lines: dict, text: str, digest: str) -> 
     maps key paths to line numbers, ``text`` and ``digest`` are the file's."""
     r = Reader(path, lines)
     if isinstance(data, dict) and "stages" in data:
-        raise r.error(("stages",), "makes this a multi-stage vehicle file, which describes "
-                      "several configurations, not one vehicle",
-                      "aerorep.load() or aerorep.load_stack() for it")
+        from aerorep.errors import MultistageFileError
+
+        raise MultistageFileError(
+            "makes this a multi-stage vehicle file, which describes several configurations, "
+            "not the one vehicle read here", file=r.path, key="stages", line=r.line(("stages",)),
+            expected="a single-stage vehicle file (build, check, fly, coefficients and study "
+                     "take a stages file; in Python, aerorep.load())")
     top = r.mapping(data, (), TOP_KEYS, "vehicle sections")
 
     name = r.text(top, "name", ())
@@ -337,10 +348,19 @@ def _dry_mass(r: Reader, top: dict, body: Body) -> DryMass:
         raise r.error(path, "is missing", "dry_mass, dry_cg, dry_pitch_inertia, dry_roll_inertia")
     spec = r.mapping(top["mass"], path, ("dry_mass", "dry_cg", "dry_pitch_inertia",
                                          "dry_roll_inertia"), "mass values")
-    mass = r.quantity(spec, "dry_mass", path, "mass", positive=True)
+    mass = r.quantity(spec, "dry_mass", path, "mass", positive=True, maximum=MAX_DRY_MASS,
+                      limit_text=f"a dry mass up to {MAX_DRY_MASS:g} kg")
     cg = _position(r, spec, "dry_cg", path, body)
     pitch = r.quantity(spec, "dry_pitch_inertia", path, "inertia", positive=True)
     roll = r.quantity(spec, "dry_roll_inertia", path, "inertia", positive=True)
+    # no mass on the vehicle lies farther than its length from the cg, about either axis
+    bound = mass * body.length**2
+    for key, value in (("dry_pitch_inertia", pitch), ("dry_roll_inertia", roll)):
+        if value > bound:
+            raise r.error(path + (key,), f"is {value:.4g} kg m^2, more than the dry mass times "
+                          f"the body length squared ({bound:.4g} kg m^2), which no mass "
+                          "on the vehicle reaches",
+                          "the inertia about the dry cg, e.g. m L^2 / 12 for a uniform rod")
     return DryMass(mass=mass, cg=cg, pitch_inertia=pitch, roll_inertia=roll)
 
 
@@ -494,13 +514,20 @@ def _propulsion(r: Reader, top: dict, body: Body) -> Propulsion:
             key = "burn_time" if "burn_time" in spec else "isp"
             raise r.error(path + (key,), exc.problem, exc.expected) from None
     isp_curve = motor.total_impulse / (motor.propellant_mass * G0)
-    if not isp_curve <= MAX_SPECIFIC_IMPULSE:
-        key = "propellant_mass" if prop_mass is not None else "thrust_curve"
+    if not MIN_SPECIFIC_IMPULSE <= isp_curve <= MAX_SPECIFIC_IMPULSE:
+        key = "propellant_mass" if prop_mass is not None else (
+            "thrust_curve" if "thrust_curve" in spec or "motor_folder" in spec else "thrust")
         raise r.error(path + (key,), f"gives a specific impulse of {isp_curve:.4g} s "
                                      f"({motor.total_impulse:.6g} N s from "
                                      f"{motor.propellant_mass:.6g} kg of propellant)",
-                      f"a specific impulse up to {MAX_SPECIFIC_IMPULSE:g} s: check the thrust "
-                      "points and the propellant mass")
+                      f"a specific impulse of {MIN_SPECIFIC_IMPULSE:g} to "
+                      f"{MAX_SPECIFIC_IMPULSE:g} s: check the thrust points and the "
+                      "propellant mass")
+    if not motor.burn_time >= MIN_BURN_TIME:
+        key = "burn_time" if "burn_time" in spec else (
+            "thrust_curve" if "thrust_curve" in spec or "motor_folder" in spec else "isp")
+        raise r.error(path + (key,), f"gives a burn of {motor.burn_time:.3g} s",
+                      f"a burn of at least {MIN_BURN_TIME * 1e3:g} ms")
     prop_cg = _position(r, spec, "propellant_cg", path, body)
     grain_key = "thrust_curve" if grain_from_eng else None
     grain_note = (" (the motor's size from the .eng header, used as the grain's; give "
