@@ -353,3 +353,20 @@ def test_fly_flies_a_multi_stage_openrocket_design():
     data = json.loads(result.stdout)
     assert data["configurations_flown"] == 2
     assert data["apogee_m"] > 0
+
+
+def test_an_openrocket_design_where_a_vehicle_file_belongs_says_so(tmp_path):
+    # was "is not UTF-8 text (byte 10)"
+    result = run("diff", str(SIMPLE_ORK), str(GOOD), "-o", str(tmp_path / "d"))
+    assert result.returncode == 2
+    assert "is an OpenRocket design (.ork), not a vehicle file" in result.stderr
+    assert "aerorep import" in result.stderr
+
+
+def test_a_file_not_in_utf8_names_the_line(tmp_path):
+    path = tmp_path / "latin1.yaml"
+    path.write_bytes(good_text().replace("Alpha III", "Alpha \xe9").encode("latin-1"))
+    result = run("check", str(path))
+    assert result.returncode == 2
+    assert "is not UTF-8 text (byte" in result.stderr and ", line " in result.stderr
+    assert "saved as UTF-8" in result.stderr

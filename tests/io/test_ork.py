@@ -578,3 +578,34 @@ def test_a_delay_that_is_not_a_number_is_warned_of_not_silently_zero(tmp_path):
     imp = import_ork(design)
     words = list(imp.warnings) + list(getattr(imp, "stages_warnings", ()) or ())
     assert any("ignition: delay 'NaN' is not a number of seconds" in w for w in words), words
+
+
+def _mutated(tmp_path, old: str, new: str, count: int = 1) -> Path:
+    """The simple model rocket example with ``old`` replaced by ``new`` in its XML."""
+    with zipfile.ZipFile(EXAMPLES / "A simple model rocket.ork") as source:
+        xml = source.read("rocket.ork").decode("utf-8")
+    assert xml.count(old) == count, old
+    design = tmp_path / "mutated.ork"
+    with zipfile.ZipFile(design, "w") as target:
+        target.writestr("rocket.ork", xml.replace(old, new))
+    return design
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
+     "                <instancecount>1<",
+     "<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
+     "                <instancecount>1e9<", "<instancecount> is 1e+09"),
+    ("<fincount>3</fincount>", "<fincount>2.5</fincount>", "not a whole number"),
+    ("<outerradius>0.0095</outerradius>", "<outerradius>-1</outerradius>", "below 0"),
+], ids=["a-billion-launch-lugs", "half-a-fin", "negative-radius"])
+def test_impossible_components_are_refused(tmp_path, old, new, words):
+    """Fuzzing: a billion launch lugs made a 448 t model rocket; 2.5 fins became 2."""
+    with pytest.raises(InputError, match=re.escape(words)):
+        import_ork(_mutated(tmp_path, old, new))
+
+
+def test_a_tube_too_wide_for_its_bore_is_warned_of(tmp_path):
+    imp = import_ork(_mutated(tmp_path, "<outerradius>0.0095</outerradius>",
+                              "<outerradius>0.5</outerradius>"))
+    assert any("does not fit the" in w and "500 mm" in w for w in imp.warnings), imp.warnings

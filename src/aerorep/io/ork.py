@@ -482,6 +482,16 @@ class _Node:
                              f"a value >= {minimum:g}")
         return value
 
+    def count(self, tag: str, *, default: float, limit: int = 64) -> int:
+        """A whole number element (a fin or instance count), at most ``limit``."""
+        value = self.number(tag, default=default)
+        if value != round(value):
+            raise self.error(f"<{tag}> is {value:g}, not a whole number", tag,
+                             "a whole number of fins or instances")
+        if value > limit:
+            raise self.error(f"<{tag}> is {value:g}", tag, f"at most {limit}")
+        return int(value)
+
     def _float(self, raw: str, tag: str) -> float:
         try:
             value = float(raw)
@@ -668,9 +678,9 @@ def _cluster_count(node: _Node) -> int:
 
 
 def _instances(node: _Node) -> tuple[int, float]:
-    count = node.number("instancecount", default=1.0)
+    count = node.count("instancecount", default=1.0)
     sep = node.number("instanceseparation", default=0.0)
-    return max(int(round(count)), 1), sep
+    return max(count, 1), sep
 
 
 def _inner(state: _State, node: _Node, stage: int, parent_x: float, parent_len: float,
@@ -720,9 +730,14 @@ def _inner(state: _State, node: _Node, stage: int, parent_x: float, parent_len: 
     elif kind in _RINGS or kind in _TUBES:
         length = node.number("length", minimum=0.0)
         x = _position(node, parent_x, parent_len, length, prev_end)
-        outer = node.number("outerradius", auto=True)
+        outer = node.number("outerradius", auto=True, minimum=0.0)
         if isinstance(outer, tuple):
             outer = parent_inner_r
+        elif outer > 1.1 * parent_inner_r and parent_inner_r > 0.0:  # 10 %: OpenRocket
+            # designs often hold a bulkhead of the body tube's bore in a coupler
+            state.warn(f"{label} ({node.path}): its outer radius {outer * 1e3:.4g} mm does "
+                       f"not fit the {parent_inner_r * 1e3:.4g} mm bore it sits in; its mass "
+                       "is counted as the design gives it")
         if kind == "centeringring":
             inner = node.number("innerradius", auto=True)
             if isinstance(inner, tuple):
@@ -834,7 +849,7 @@ def _fin_set(state: _State, node: _Node, stage: int, parent_x: float, parent_len
     kind = node.el.tag
     name = node.text("name", "") or ""
     label = f"{kind} {name!r}"
-    count = int(node.number("fincount", default=node.number("instancecount", default=3.0)))
+    count = node.count("fincount", default=node.count("instancecount", default=3.0))
     thickness = node.number("thickness", minimum=0.0)
     if kind == "trapezoidfinset":
         root = node.number("rootchord", minimum=0.0)

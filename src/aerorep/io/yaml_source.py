@@ -219,10 +219,16 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple, int], str, str]:
         raise InputError(f"is {size} bytes, larger than the {MAX_FILE_BYTES} accepted",
                          file=path, expected="a vehicle file of a few kilobytes")
     raw = path.read_bytes()
+    if raw.startswith(b"PK\x03\x04") or path.suffix.lower() == ".ork":
+        raise InputError("is an OpenRocket design (.ork), not a vehicle file", file=path,
+                         expected="a vehicle file: `aerorep import` writes one from the design "
+                                  "(build, fly and coefficients also take the .ork itself)")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise InputError(f"is not UTF-8 text (byte {exc.start})", file=path) from None
+        line = raw[:exc.start].count(b"\n") + 1
+        raise InputError(f"is not UTF-8 text (byte {exc.start}, line {line})", file=path,
+                         expected="the file saved as UTF-8 text") from None
     try:
         node = yaml.compose(text, Loader=_LineComposer)
     except _TooManyNodes as exc:
