@@ -39,7 +39,8 @@ def drag_section(results: Results) -> list:
     items: list = []
 
     # stacked components with the fit and the power-on total beside them
-    components = [(label, off[column].to_numpy()) for label, column in STACK]
+    components = [(label, off[column].to_numpy()) for label, column in STACK
+                  if np.any(off[column].to_numpy() != 0.0)]  # as the table leaves them out
     overlays = [("(14.2-17) fit of the build-up", mach, drag.fit.cd_at(mach)),
                 ("total, power on", mach, on["CD0"].to_numpy())]
     if vehicle.drag is not None:

@@ -487,8 +487,11 @@ def side_by_side(x, panels, xlabel: str, height: float = 3.4) -> Figure:
         ax.set_ylabel(ylabel)
         entries = len(curves) + len(hlines or ())
         if entries > 3:  # many curves: the legend goes under the plot, not over the data
-            ax.legend(fontsize=6.3, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2,
-                      frameon=False)
+            longest = max(len(label) for label, _ in list(curves) + list(hlines or ()))
+            # two columns of long labels run past a half-width panel (and the page)
+            ncol = 2 if longest * len(panels) <= 48 else 1
+            ax.legend(fontsize=6.3, loc="upper center", bbox_to_anchor=(0.5, -0.22),
+                      ncol=ncol, frameon=False)
         elif entries > 1:
             ax.legend(fontsize=6.5, loc="best")
     return fig
