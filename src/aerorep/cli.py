@@ -150,19 +150,6 @@ def _cmd_coefficients(args) -> int:
     return EXIT_OK
 
 
-def _vehicle_or_stack(path: Path):
-    """The vehicle of ``path``, or its Stack when its ``stages:`` key is one the cheap
-    line test of :func:`aerorep.io.stages_yaml.is_multistage` missed (flow style, quoted)."""
-    from aerorep.errors import MultistageFileError
-    from aerorep.io.stages_yaml import load_stack
-    from aerorep.io.vehicle_yaml import load_vehicle
-
-    try:
-        return load_vehicle(path)
-    except MultistageFileError:
-        return load_stack(path)
-
-
 def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
     """A vehicle from a vehicle file, or from an OpenRocket design through the importer.
 
@@ -175,13 +162,13 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
     _check_motor_dirs(motor_dirs)
 
     if path.suffix.lower() != ".ork":
-        from aerorep.io.stages_yaml import is_multistage, load_stack
+        from aerorep.io.load import load
 
         if motor_dirs:
             print(f"aerorep: {path.name}: warning: --motor-dir is ignored: it is for OpenRocket "
                   ".ork designs; a vehicle file names its motor with motor.thrust_curve or "
                   "motor.motor_folder", file=sys.stderr)
-        vehicle = load_stack(path) if is_multistage(path) else _vehicle_or_stack(path)
+        vehicle = load(path)  # a vehicle file or a stages file, whichever it is
         return (vehicle, None) if with_import else vehicle
     import re
     import tempfile
@@ -243,7 +230,8 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
                 warnings = [w for w in warnings if "is not in this vehicle file" not in w]
                 warnings += list(getattr(imported, "stages_warnings", ()) or ())
             except AerorepError as exc:
-                warnings.append(f"the stages could not be flown as a stack ({exc}); the top "
+                text = str(exc).replace(str(yaml_path), "the stages file imported from it")
+                warnings.append(f"the stages could not be flown as a stack ({text}); the top "
                                 "stage alone is used")
         for warning in dict.fromkeys(warnings):
             print(f"aerorep: {path.name}: warning: {warning}", file=sys.stderr)
@@ -257,10 +245,10 @@ def _load(path: Path, motor_dirs=(), *, with_import: bool = False):
                 if exc.file is None or Path(exc.file) != yaml_path:
                     raise
                 # name the design, not the temporary vehicle file the user never sees
-                raise type(exc)(
-                    f"the vehicle file imported from it (line {exc.line}, as `aerorep import` "
-                    f"writes it) has {exc.key or 'a value'} that {exc.problem}", file=path,
-                    expected=exc.expected) from None
+                where = "" if exc.line is None else f" (line {exc.line}, as `aerorep " \
+                    "import` writes it)"
+                raise type(exc)(f"in the vehicle file imported from it{where}: {exc.problem}",
+                                file=path, key=exc.key, expected=exc.expected) from None
     return (vehicle, imported) if with_import else vehicle
 
 
@@ -303,6 +291,19 @@ def _check_output_file(out: Path, inputs, *, force: bool | None, option: str,
                              expected="a new file or a regular one")
         if force is False:
             raise InputError("exists; give --force to replace it", file=out)
+
+
+def _input_paths(vehicle) -> list[str]:
+    """The files a vehicle (or every configuration of a Stack) was read from: its motor
+    files and drag table."""
+    from aerorep.vehicle.stack import Stack
+
+    out = []
+    for v in vehicle.configurations if isinstance(vehicle, Stack) else (vehicle,):
+        out.append(v.motor.source)
+        if v.drag is not None and v.drag.kind == "table":
+            out.append(v.drag.source)
+    return [path for path in out if path]
 
 
 def _check_motor_dirs(motor_dirs) -> None:
@@ -400,10 +401,10 @@ def _cmd_fly(args) -> int:
     from aerorep.report.flight_section import flight_summary
     from aerorep.vehicle.stack import Stack
 
-    if args.csv is not None:
-        _check_output_file(args.csv, [args.vehicle], force=None, option="--csv",
-                           renames=False)
     vehicle = _load(args.vehicle, args.motor_dir)
+    if args.csv is not None:
+        _check_output_file(args.csv, [args.vehicle, *_input_paths(vehicle)], force=None,
+                           option="--csv", renames=False)
     if isinstance(vehicle, Stack):
         from aerorep.results_stack import compute_stack_results
 

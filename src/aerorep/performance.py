@@ -32,7 +32,10 @@ def estimated_design_mach(vehicle: Vehicle) -> float:
 
     :func:`ideal_burnout_speed_vertical` over the speed of sound at the launch
     site, clipped to 0.1 to 6 and rounded to two decimals. It ignores drag, so
-    it overestimates; it only chooses where the summary quotes coefficients.
+    it overestimates: it sets the coefficient table's range before the flight, whose
+    highest Mach number then becomes the design Mach
+    (:func:`aerorep.results.flown_design_mach`); it stays the design Mach only when
+    nothing flies.
     """
     if vehicle.aerodynamics.design_mach is not None:
         return vehicle.aerodynamics.design_mach

@@ -77,7 +77,7 @@ class Results:
         the lift-off cg.
     design_mach : float
     design_mach_source : str
-        Where it comes from: ``"file"`` (``aerorep.design_mach``), ``"flight"`` (the
+        Where it comes from: ``"file"`` (``aerodynamics.design_mach``), ``"flight"`` (the
         highest Mach number flown, :func:`flown_design_mach`) or ``"estimate"``
         (:func:`aerorep.performance.estimated_design_mach`, drag-free).
     static_margin_design : tuple of float
@@ -220,7 +220,8 @@ def compute_results(vehicle: Vehicle, *, fly: bool = True, design_flight=None) -
     if flown_mach is not None and flown_mach <= top:
         source = "flight"
         if flown_mach != design:
-            # the same rows plus the flown design Mach's (rows do not depend on one another)
+            # the table again with the flown design Mach's row in place of the estimate's
+            # (rows do not depend on one another: the others are the same)
             design = flown_mach
             table = report_table(design)
     slopes = table.slopes()

@@ -54,7 +54,7 @@ BAD = [
                              "dry_pitch_inertia: 1e308 kg m^2"), "mass.dry_pitch_inertia",
      "which no mass on the vehicle reaches"),
     ("tiny-specific-impulse", swapped("propellant_mass: 10.8 g", "propellant_mass: 5 kg"),
-     "motor.propellant_mass", "a specific impulse of 30 to 1000 s"),
+     "motor.propellant_mass", "a specific impulse of 10 to 1000 s"),
     ("instant-burn", swapped("thrust: 5.4 N\n  burn_time: 1.85 s",
                              "thrust: 1e6 N\n  burn_time: 1e-5 s"), "motor.burn_time",
      "at least 1 ms"),
@@ -284,6 +284,15 @@ def test_output_files_never_replace_an_input_or_a_special_file(tmp_path):
     assert result.returncode == 2
     assert "--csv: is an input of this command" in result.stderr
     assert vehicle.read_bytes() == before
+    # nor the motor file the vehicle file names (a second read found that one open)
+    hpr = tmp_path / "hpr.yaml"
+    hpr.write_text((VEHICLES / "hpr_k650.yaml").read_text(encoding="utf-8").replace(
+        "thrust_curve: motors/valkyrie.eng", "thrust_curve: valkyrie.eng"), encoding="utf-8")
+    eng = tmp_path / "valkyrie.eng"
+    eng.write_bytes((VEHICLES / "motors" / "valkyrie.eng").read_bytes())
+    motor = run("fly", str(hpr), "--csv", str(eng))
+    assert motor.returncode == 2 and "is an input of this command" in motor.stderr
+    assert eng.read_bytes() == (VEHICLES / "motors" / "valkyrie.eng").read_bytes()
     missing = run("fly", str(vehicle), "--csv", str(tmp_path / "nope" / "t.csv"))
     assert missing.returncode == 2 and "not an existing folder" in missing.stderr
 
@@ -324,8 +333,9 @@ def test_bad_ork_value_is_named_in_the_design_not_a_temporary_file(tmp_path):
         target.writestr("rocket.ork", xml.replace("<height>0.03<", "<height>1000<"))
     result = run("coefficients", str(design), "--mach", "0.3")
     assert result.returncode == 2, result.stderr
-    assert f"error: {design}: the vehicle file imported from it" in result.stderr
-    assert "fins[0].span" in result.stderr and "aerorep-ork-" not in result.stderr
+    assert f"error: {design}: fins[0].span: in the vehicle file imported from it" \
+        in result.stderr
+    assert "aerorep-ork-" not in result.stderr
 
 
 def test_stages_file_in_flow_style_is_a_stack(tmp_path):

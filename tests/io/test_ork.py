@@ -596,9 +596,13 @@ def _mutated(tmp_path, old: str, new: str, count: int = 1) -> Path:
      "                <instancecount>1<",
      "<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
      "                <instancecount>1e9<", "<instancecount> is 1e+09"),
+    ("<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
+     "                <instancecount>1<",
+     "<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
+     "                <instancecount>-1e9<", "<instancecount> is -1e+09"),
     ("<fincount>3</fincount>", "<fincount>2.5</fincount>", "not a whole number"),
     ("<outerradius>0.0095</outerradius>", "<outerradius>-1</outerradius>", "below 0"),
-], ids=["a-billion-launch-lugs", "half-a-fin", "negative-radius"])
+], ids=["a-billion-launch-lugs", "minus-a-billion", "half-a-fin", "negative-radius"])
 def test_impossible_components_are_refused(tmp_path, old, new, words):
     """Fuzzing: a billion launch lugs made a 448 t model rocket; 2.5 fins became 2."""
     with pytest.raises(InputError, match=re.escape(words)):

@@ -386,7 +386,7 @@ BAD_ENG = [
     ("dry-mass-below-the-motor-case", {("mass", "dry_mass"): "0.1 kg"}, "mass.dry_mass",
      ("less than the empty motor case alone", "0.6449 kg")),
     ("specific-impulse-impossible", {("motor", "propellant_mass"): "0.001 kg"},
-     "motor.propellant_mass", ("specific impulse of", "up to 1000 s")),
+     "motor.propellant_mass", ("specific impulse of", "10 to 1000 s")),
 ]
 
 

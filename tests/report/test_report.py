@@ -242,6 +242,35 @@ def test_multi_stage_report_shows_every_stage_not_only_the_first(reports):
     assert "FAIL: static stability allowing for the CP error found in validation" in html
 
 
+def test_a_configuration_that_never_flies_is_not_tabulated_as_flown(tmp_path):
+    """The booster separates 100 s after burnout: the stack reaches apogee first, so the
+    sustainer never flies and its motor never lights (a second read of the change)."""
+    shutil.copytree(ROOT / "vehicles" / "motors", tmp_path / "motors")
+    text = (ROOT / "vehicles" / "two_stage.yaml").read_text(encoding="utf-8")
+    assert text.count("separation: {after_burnout: 0.5 s}") == 1
+    path = tmp_path / "late.yaml"
+    path.write_text(text.replace("separation: {after_burnout: 0.5 s}",
+                                 "separation: {after_burnout: 100 s}"), encoding="utf-8")
+    folder = build_report(aerorep.load(path), tmp_path / "out", pdf=False)
+    html = (folder / "index.html").read_text()
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["motors"][1]["ignition_time_s"] is None
+    assert "did not fly" in html and "never lit" in html
+    assert "N s loaded, of which 4280 N s fired" in html
+
+
+def test_a_vehicle_too_heavy_to_lift_off_gets_its_report(tmp_path):
+    """Thrust below weight: the drag-loss keys used to fail with "time must increase"."""
+    text = (ROOT / "vehicles" / "model_rocket.yaml").read_text(encoding="utf-8")
+    path = tmp_path / "heavy.yaml"
+    path.write_text(text.replace("dry_mass: 45 g", "dry_mass: 900 g"), encoding="utf-8")
+    folder = build_report(aerorep.load_vehicle(path), tmp_path / "out", pdf=False)
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["flight_status"] == "never_left_rail"
+    assert "no lift-off" in summary["loss_basis"]
+    assert summary["vertical_culmination_altitude_m"] == 0.0
+
+
 def test_other_method_sets_get_no_cp_error_from_validation(tmp_path):
     source = (ROOT / "vehicles" / "model_rocket.yaml").read_text()
     path = tmp_path / "openrocket_methods.yaml"

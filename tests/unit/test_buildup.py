@@ -12,13 +12,14 @@ from aerorep.errors import InputError
 
 
 def vehicle_file(tmp_path, k=1.0, span=0.10, fins=True, shape="tangent_ogive", name="v.yaml"):
-    """A nose-tube vehicle with every length scaled by k (masses irrelevant here)."""
+    """A nose-tube vehicle with every length scaled by k (and the inertias by k², as a
+    scaled vehicle's are; the coefficients do not depend on them)."""
     data = {
         "name": "scaled",
         "body": [{"nose": {"shape": shape, "length": 0.4 * k, "diameter": 0.1 * k}},
                  {"tube": {"length": 1.6 * k, "diameter": 0.1 * k}}],
-        "mass": {"dry_mass": 5.0, "dry_cg": 1.1 * k, "dry_pitch_inertia": 2.0,
-                 "dry_roll_inertia": 0.01},
+        "mass": {"dry_mass": 5.0, "dry_cg": 1.1 * k, "dry_pitch_inertia": 2.0 * k**2,
+                 "dry_roll_inertia": 0.01 * k**2},
         "motor": {"thrust": 500.0, "burn_time": 2.0, "propellant_mass": 0.5,
                   "propellant_cg": 1.8 * k},
         "launch": {"rail_length": 3.0},

@@ -132,6 +132,19 @@ def test_sweep_grid_shape_and_margin_rises_with_span():
         assert np.all(np.diff(margin) > 0)
 
 
+def test_sweep_quotes_the_design_mach_the_report_does():
+    """The report's design Mach of a file that names none is the flight's highest Mach
+    number; a sweep point at the file's own values quotes the same (not the drag-free
+    estimate, M 4.96 where the sounding rocket reaches 4.65)."""
+    from aerorep.results import compute_results
+
+    vehicle = load_vehicle(VEHICLES / "model_rocket.yaml")
+    frame = run_sweep(vehicle, [f"mass.dry_mass={vehicle.dry.mass}:{vehicle.dry.mass}:1"])
+    results = compute_results(vehicle)
+    assert results.design_mach_source == "flight"
+    assert frame["design_mach"].iloc[0] == pytest.approx(results.design_mach, abs=0.011)
+
+
 def test_parse_vary_with_units_and_errors():
     key, values = parse_vary("fins[0].span=80 mm:140 mm:7")
     assert key == "fins[0].span"

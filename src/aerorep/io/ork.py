@@ -488,8 +488,8 @@ class _Node:
         if value != round(value):
             raise self.error(f"<{tag}> is {value:g}, not a whole number", tag,
                              "a whole number of fins or instances")
-        if value > limit:
-            raise self.error(f"<{tag}> is {value:g}", tag, f"at most {limit}")
+        if not 0 <= value <= limit:
+            raise self.error(f"<{tag}> is {value:g}", tag, f"0 to {limit}")
         return int(value)
 
     def _float(self, raw: str, tag: str) -> float:

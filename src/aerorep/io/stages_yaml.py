@@ -229,6 +229,7 @@ def load_stack(path: str | Path) -> Stack:
         _check_on_stage(sr, ("mass", "dry_cg"), dry.cg, x_fore, x_aft)
         propulsion = vy._propulsion(sr, spec, body)
         vy.check_dry_mass_holds_the_case(sr, dry, propulsion)
+        vy.check_inertia_bounds(sr, dry, body)
         _check_on_stage(sr, ("motor", "propellant_cg"), propulsion.propellant_cg, x_fore, x_aft)
         if propulsion.nozzle_exit < x_fore:
             raise sr.error(("motor", "nozzle_exit"), f"is at {propulsion.nozzle_exit:.6g} m, "

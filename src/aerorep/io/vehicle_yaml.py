@@ -57,9 +57,10 @@ MAX_SPAN_DIAMETERS = 50.0
 #: Largest specific impulse [s] of a motor, thrust curve or constant thrust (solid and
 #: hybrid motors: 150 to 300 s; liquid bipropellants up to about 460 s).
 MAX_SPECIFIC_IMPULSE = 1000.0
-#: Smallest specific impulse [s] (black powder gives about 80 s; below this the
-#: propellant mass does not belong to the thrust curve).
-MIN_SPECIFIC_IMPULSE = 30.0
+#: Smallest specific impulse [s]: an eighth of black powder's 80 s, below which the
+#: propellant mass cannot belong to the thrust curve (a thrust curve rebuilt from part of an
+#: OpenRocket stage's stored burn gives 30 s).
+MIN_SPECIFIC_IMPULSE = 10.0
 #: Largest dry mass [kg] (a Saturn V's is about 2e5 kg).
 MAX_DRY_MASS = 1e7
 #: Shortest burn [s] (the shortest model-rocket motors burn about 0.1 s).
@@ -143,6 +144,7 @@ def vehicle_from_data(path: Path, data, lines: dict, text: str, digest: str) -> 
     dry = _dry_mass(r, top, body)
     propulsion = _propulsion(r, top, body)
     check_dry_mass_holds_the_case(r, dry, propulsion)
+    check_inertia_bounds(r, dry, body)
     vehicle = Vehicle(
         name=name,
         description=r.text(top, "description", (), required=False, max_length=2000),
@@ -353,15 +355,21 @@ def _dry_mass(r: Reader, top: dict, body: Body) -> DryMass:
     cg = _position(r, spec, "dry_cg", path, body)
     pitch = r.quantity(spec, "dry_pitch_inertia", path, "inertia", positive=True)
     roll = r.quantity(spec, "dry_roll_inertia", path, "inertia", positive=True)
-    # no mass on the vehicle lies farther than its length from the cg, about either axis
-    bound = mass * body.length**2
-    for key, value in (("dry_pitch_inertia", pitch), ("dry_roll_inertia", roll)):
-        if value > bound:
-            raise r.error(path + (key,), f"is {value:.4g} kg m^2, more than the dry mass times "
-                          f"the body length squared ({bound:.4g} kg m^2), which no mass "
-                          "on the vehicle reaches",
-                          "the inertia about the dry cg, e.g. m L^2 / 12 for a uniform rod")
     return DryMass(mass=mass, cg=cg, pitch_inertia=pitch, roll_inertia=roll)
+
+
+def check_inertia_bounds(r: Reader, dry: DryMass, body: Body, path: tuple = ()) -> None:
+    """No mass on the vehicle lies farther than the body's length from the dry cg, so
+    neither dry inertia can exceed m L^2 (a 1e308 kg m^2 inertia flew with a damping ratio
+    of 0). ``body.length`` runs from the nose tip: a stage's bound is looser, never wrong."""
+    bound = dry.mass * body.length**2
+    for key, value in (("dry_pitch_inertia", dry.pitch_inertia),
+                       ("dry_roll_inertia", dry.roll_inertia)):
+        if value > bound:
+            raise r.error(path + ("mass", key), f"is {value:.4g} kg m^2, more than the dry "
+                          f"mass times the body length squared ({bound:.4g} kg m^2), which "
+                          "no mass on the vehicle reaches",
+                          "the inertia about the dry cg, e.g. m L^2 / 12 for a uniform rod")
 
 
 def _position(r: Reader, spec: dict, key: str, path: tuple, body: Body, *,
@@ -501,8 +509,10 @@ def _propulsion(r: Reader, top: dict, body: Body) -> Propulsion:
         if "burn_time" in spec:
             burn = r.quantity(spec, "burn_time", path, "time", positive=True)
         else:
-            isp = r.quantity(spec, "isp", path, "time", positive=True, maximum=1000.0,
-                             limit_text="a specific impulse up to 1000 s")
+            isp = r.quantity(spec, "isp", path, "time", minimum=MIN_SPECIFIC_IMPULSE,
+                             maximum=MAX_SPECIFIC_IMPULSE,
+                             limit_text=f"a specific impulse of {MIN_SPECIFIC_IMPULSE:g} to "
+                                        f"{MAX_SPECIFIC_IMPULSE:g} s")
         try:
             if "burn_time" in spec:
                 motor = Motor.constant_thrust(thrust, burn, prop_mass,
@@ -515,8 +525,8 @@ def _propulsion(r: Reader, top: dict, body: Body) -> Propulsion:
             raise r.error(path + (key,), exc.problem, exc.expected) from None
     isp_curve = motor.total_impulse / (motor.propellant_mass * G0)
     if not MIN_SPECIFIC_IMPULSE <= isp_curve <= MAX_SPECIFIC_IMPULSE:
-        key = "propellant_mass" if prop_mass is not None else (
-            "thrust_curve" if "thrust_curve" in spec or "motor_folder" in spec else "thrust")
+        key = ("isp" if "isp" in spec else "propellant_mass" if prop_mass is not None
+               else "thrust_curve")
         raise r.error(path + (key,), f"gives a specific impulse of {isp_curve:.4g} s "
                                      f"({motor.total_impulse:.6g} N s from "
                                      f"{motor.propellant_mass:.6g} kg of propellant)",

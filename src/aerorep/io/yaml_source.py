@@ -222,7 +222,8 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple, int], str, str]:
     if raw.startswith(b"PK\x03\x04") or path.suffix.lower() == ".ork":
         raise InputError("is an OpenRocket design (.ork), not a vehicle file", file=path,
                          expected="a vehicle file: `aerorep import` writes one from the design "
-                                  "(build, fly and coefficients also take the .ork itself)")
+                                  "(build, check, fly, coefficients and study also take the "
+                                  ".ork itself)")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -31,11 +31,11 @@ def _design_mach_words(results: Results) -> str:
         return "the vehicle file's aerodynamics.design_mach"
     if results.design_mach_source == "flight":
         return ("the highest Mach number of the flight (for a multi-stage vehicle, of "
-                "configuration 1's part of it); aerodynamics.design_mach in the vehicle file "
-                "sets another")
+                "configuration 1's part of it), rounded and clipped to 0.1 to 6; "
+                "aerodynamics.design_mach in the vehicle file sets another")
     return ("estimated from the ideal burnout speed without drag: Tsiolkovsky's Δv less the "
             "gravity loss g0 t_b of a vertical burn, over the launch site's speed of sound, "
-            "clipped to 6; aerodynamics.design_mach in the vehicle file sets it")
+            "clipped to 0.1 to 6; aerodynamics.design_mach in the vehicle file sets it")
 
 
 def aero_section(results: Results) -> list:

@@ -179,6 +179,8 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         summary["dispersion"] = {k: v for k, v in dispersion.summary.items()
                                  if k not in ("elapsed_s", "flight_time_s", "flights_per_second")}
     automatic = _automatic_checks(summary)
+    if stack is not None:
+        from aerorep.report.stack_section import stack_motor_items
     sections = [
         Section("checks", "Design-review checks", [_requirements_table(checks), automatic]),
         Section("vehicle", "Vehicle",
@@ -187,7 +189,8 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Section("mass", "Mass properties",
                 [_mass_table(vehicle, at_liftoff, at_burnout),
                  _mass_figure(results.mass_history, motor.burn_time)]),
-        Section("motor", "Motor", [_motor_table(vehicle), _thrust_figure(vehicle)]),
+        Section("motor", "Motor", [_motor_table(vehicle), _thrust_figure(vehicle)]
+                if stack is None else stack_motor_items(stack)),
         Section("aero", "Normal force and centre of pressure", aero_section(results)),
         Section("drag", "Drag", drag_section(results)),
         Section("flight", "Flight", flight_section(
@@ -202,13 +205,11 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Section("atmosphere", "Atmosphere", _atmosphere(vehicle, summary.get("apogee_m"))),
     ]
     if stack is not None:
-        from aerorep.report.stack_section import stack_motor_items, stack_section
+        from aerorep.report.stack_section import stack_section
 
         sections = [sec for sec in sections if sec.id not in ("dynamic", "roll", "wind")]
         for sec in sections:
-            if sec.id == "motor":
-                sec.items[:] = stack_motor_items(stack)
-            elif sec.id == "mass":
+            if sec.id == "mass":
                 sec.items.insert(0, Row("Configuration 1", "the whole stack on the first "
                                         "motor: the upper stages, propellant included, count "
                                         "in its dry mass; section 'Stages' gives the mass of "
@@ -246,7 +247,8 @@ def _context(results: Results, *, timestamp: datetime | None = None,
         Row("Lift-off mass", fmt(summary["liftoff_mass_kg"]), "kg"),
         Row("Total impulse", fmt(motor.total_impulse), "N s") if stack is None else
         Row("Total impulse", fmt(summary["stack_total_impulse_n_s"]), "N s", " + ".join(
-            f"{fmt(m['total_impulse_n_s'])} ({m['designation']}, stage {m['stage']})"
+            f"{fmt(m['total_impulse_n_s'])} ({m['designation']}, stage {m['stage']}"
+            + (")" if m["ignition_time_s"] is not None else ", never lit)")
             for m in summary["motors"])),
         Row("Thrust-to-weight, average / peak",
             f"{fmt(summary['average_thrust_to_weight'], 3)} / "

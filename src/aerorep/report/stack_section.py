@@ -163,8 +163,11 @@ def stack_motor_items(stack_results) -> list:
                      fmt(m["specific_impulse_s"]), fmt(m["ignition_time_s"], 4),
                      fmt(m["burnout_time_s"], 4)))
     total = sum(m["total_impulse_n_s"] for m in motors)
-    table = Table(f"Motors in firing order: {fmt(total)} N s in all. Ignition and burnout "
-                  "from lift-off, as flown", (
+    fired = sum(m["total_impulse_n_s"] for m in motors if m["ignition_time_s"] is not None)
+    spent = "" if fired == total else (
+        f", of which {fmt(fired)} N s fired (the flight ended before a motor lit: '—')")
+    table = Table(f"Motors in firing order: {fmt(total)} N s loaded{spent}. Ignition and "
+                  "burnout from lift-off, as flown", (
                       "stage", "motor", "file", "total impulse [N s]", "burn time [s]",
                       "average thrust [N]", "propellant [kg]", "I_sp [s]", "ignition [s]",
                       "burnout [s]"), tuple(rows))
@@ -196,6 +199,10 @@ def stack_configuration_tables(stack_results) -> list:
     mass_rows, aero_rows = [], []
     for c in stack_results.configurations:
         v = c.vehicle
+        if c.flight is None:  # the flight ended before this configuration's turn
+            mass_rows.append((str(c.index + 1),) + ("did not fly",) + ("—",) * 6)
+            aero_rows.append((str(c.index + 1), "did not fly") + ("—",) * 4)
+            continue
         burn = v.motor.burn_time
         mp = mass_properties(v, np.array([0.0, burn]))
         mass_rows.append((str(c.index + 1), fmt(v.reference_diameter * 1e3, 4),
@@ -205,8 +212,7 @@ def stack_configuration_tables(stack_results) -> list:
         frame = c.coefficients.frame
         zero = frame[frame["alpha"] == 0.0]
         # the table's Mach numbers up to the first at or above the fastest it flies
-        flown = (float(c.flight.frame["mach"].max()) if c.flight is not None
-                 else float(zero["mach"].max()))
+        flown = float(c.flight.frame["mach"].max())
         table_mach = [m for m in TABLE_MACH if zero["mach"].min() <= m <= zero["mach"].max()]
         reached = [m for m in table_mach if m >= flown]
         table_mach = [m for m in table_mach if m < flown] + reached[:1]

@@ -1157,6 +1157,13 @@ def drag_loss_summary(vehicle: Vehicle, cd: DragCallable,
     history = None
     if losses is None:
         history = vehicle_vertical_ascent(vehicle, cd)
+        if not float(np.max(history.speed)) > 0.0:  # the thrust never lifts the weight
+            out.update({"ideal_delta_v_m_s": None, "drag_loss_m_s": None,
+                        "gravity_loss_m_s": None, "burnout_speed_m_s": 0.0,
+                        "loss_basis": "vertical point-mass ascent: the thrust never exceeds "
+                                      "the weight, no lift-off",
+                        "max_drag_to_weight": 0.0, "vertical_culmination_altitude_m": 0.0})
+            return out
         losses = ascent_loss_breakdown(history, fig.specific_impulse)
         basis = "vertical point-mass ascent, US 1976, inverse-square gravity"
     else:

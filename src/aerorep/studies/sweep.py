@@ -25,6 +25,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import itertools
+import math
 import re
 from pathlib import Path
 
@@ -191,7 +192,11 @@ def _point(vehicle: Vehicle) -> dict:
 
     tables = prepare_dispersion(vehicle)
     res = fly_batch(tables, BatchCases.nominal(vehicle, 1), descent="none")
-    design = vehicle.aerodynamics.design_mach or estimated_design_mach(vehicle)
+    # as the report's design Mach: the file's, else the flight's highest (clipped 0.1 to 6)
+    flown = float(res["max_mach"][0])
+    design = vehicle.aerodynamics.design_mach or (
+        round(min(6.0, max(0.1, flown)), 2) if math.isfinite(flown) and flown > 0.0
+        else estimated_design_mach(vehicle))
     aero = tables.prepared.aero
     x_np = float(aero.x_np_array(design))
     cg0 = float(mass_properties(vehicle, np.array([0.0])).cg[0])
