@@ -153,6 +153,12 @@ def test_pdf_text_holds_the_summary(pdf_reports, name):
     for when, value in summary["static_margin_at_design_mach_cal"].items():
         assert printed(text, shown(value, (3, 4))), (
             f"static margin at {when} = {value} not in the PDF")
+    # the requirements table's values, whole (a narrow column once broke 0.04724 in two)
+    for key, check in summary["requirements"].items():
+        if check["value"] is not None:
+            scale = 1e-3 if key.startswith("max_") else 1.0  # pressures printed in kPa
+            assert printed(text, shown(check["value"] * scale)), (
+                f"requirement {key} = {check['value']} not in the PDF")
 
 
 @pytest.mark.parametrize("name", NAMES)
