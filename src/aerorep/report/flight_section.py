@@ -167,8 +167,7 @@ def window_edge_words(time, values, t_found: float, end: float, sense: str,
     beyond = float(v[after].min()) if sense == "min" else float(v[after].max())
     if (beyond < at_end) if sense == "min" else (beyond > at_end):
         verb = "falls" if sense == "min" else "rises"
-        return (f"; at the window's end: {what} {verb} further after it, to {beyond:.3g}, "
-                "as q̄ drops")
+        return f"; at the window's end: {what} {verb} further after it, to {beyond:.3g}"
     return ""
 
 
