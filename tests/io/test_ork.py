@@ -595,11 +595,11 @@ def _mutated(tmp_path, old: str, new: str, count: int = 1) -> Path:
     ("<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
      "                <instancecount>1<",
      "<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
-     "                <instancecount>1e9<", "<instancecount> is 1e+09"),
+     "                <instancecount>1e9<", "1e+09 instances"),
     ("<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
      "                <instancecount>1<",
      "<name>Launch lug</name>\n                <id>1acfd7b9-e645-45da-8704-2e523297c942</id>\n"
-     "                <instancecount>-1e9<", "<instancecount> is -1e+09"),
+     "                <instancecount>-1e9<", "-1e+09 instances"),
     ("<fincount>3</fincount>", "<fincount>2.5</fincount>", "not a whole number"),
     ("<outerradius>0.0095</outerradius>", "<outerradius>-1</outerradius>", "below 0"),
 ], ids=["a-billion-launch-lugs", "minus-a-billion", "half-a-fin", "negative-radius"])

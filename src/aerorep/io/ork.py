@@ -482,14 +482,15 @@ class _Node:
                              f"a value >= {minimum:g}")
         return value
 
-    def count(self, tag: str, *, default: float, limit: int = 64) -> int:
-        """A whole number element (a fin or instance count), at most ``limit``."""
+    def count(self, tag: str, *, default: float, limit: int = 64,
+              what: str = "instances") -> int:
+        """A whole number element (a fin or instance count), 0 to ``limit``."""
         value = self.number(tag, default=default)
         if value != round(value):
             raise self.error(f"<{tag}> is {value:g}, not a whole number", tag,
-                             "a whole number of fins or instances")
+                             f"a whole number of {what}")
         if not 0 <= value <= limit:
-            raise self.error(f"<{tag}> is {value:g}", tag, f"0 to {limit}")
+            raise self.error(f"{value:g} {what}", tag, f"0 to {limit}")
         return int(value)
 
     def _float(self, raw: str, tag: str) -> float:
@@ -849,7 +850,9 @@ def _fin_set(state: _State, node: _Node, stage: int, parent_x: float, parent_len
     kind = node.el.tag
     name = node.text("name", "") or ""
     label = f"{kind} {name!r}"
-    count = node.count("fincount", default=node.count("instancecount", default=3.0))
+    count = node.count("fincount", what="fins in one set",
+                       default=node.count("instancecount", default=3.0,
+                                          what="fins in one set"))
     thickness = node.number("thickness", minimum=0.0)
     if kind == "trapezoidfinset":
         root = node.number("rootchord", minimum=0.0)
