@@ -380,3 +380,13 @@ def test_a_file_not_in_utf8_names_the_line(tmp_path):
     assert result.returncode == 2
     assert "is not UTF-8 text (byte" in result.stderr and ", line " in result.stderr
     assert "saved as UTF-8" in result.stderr
+
+
+def test_a_control_character_is_named_with_its_line(tmp_path):
+    path = tmp_path / "nul.yaml"
+    path.write_text(good_text().replace("name: Alpha III", "name: Alpha\x00 III"),
+                    encoding="utf-8")
+    result = run("check", str(path))
+    assert result.returncode == 2
+    assert f"{path}:4: holds the control character #x0000" in result.stderr
+    assert "<unicode string>" not in result.stderr

@@ -155,6 +155,34 @@ def test_a_gap_naming_no_comparison_exits_1(tmp_path):
     assert outcome.exit_code == 1 and "no_such_comparison" in outcome.problems[0]
 
 
+def test_a_gap_naming_no_case_exits_1(tmp_path):
+    # fuzzing: a gap recorded for a case that is not in the cases folder was ignored
+    root = _small_root(tmp_path)
+    gaps = tmp_path / "elsewhere.yaml"
+    gaps.write_text('no-such-case/cn_alpha: "a gap of a case since removed"\n')
+    outcome = run_validation(tmp_path / "report", pdf=False, cases_root=root, known_gaps=gaps)
+    assert outcome.exit_code == 1 and "names no case in" in outcome.problems[0]
+
+
+@pytest.mark.parametrize("content, words", [
+    ("a: [1,\n", "is not valid YAML"),
+    (None, "is a folder"),
+], ids=["broken-yaml", "folder"])
+def test_a_bad_known_gaps_file_is_named_with_its_line(tmp_path, content, words):
+    from aerorep.validation.report import read_known_gaps
+
+    path = tmp_path / "gaps.yaml"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_text(content)
+    with pytest.raises(AerorepError, match=words) as info:
+        read_known_gaps(path)
+    assert "<unicode string>" not in str(info.value)
+    if content is not None:
+        assert f"{path}:" in str(info.value)  # with its line
+
+
 def test_replaces_its_own_report_but_no_other_folder(tmp_path):
     root = _small_root(tmp_path)
     out = tmp_path / "report"

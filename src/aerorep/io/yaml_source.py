@@ -238,6 +238,10 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple, int], str, str]:
                          expected="a vehicle description of a few hundred values") from None
     except yaml.MarkedYAMLError as exc:
         raise _yaml_error(path, exc) from None
+    except yaml.reader.ReaderError as exc:  # a control character: no mark, a position
+        line = text[:exc.position].count("\n") + 1
+        raise InputError(f"holds the control character #x{exc.character:04x}", file=path,
+                         line=line, expected="plain text (tabs and newlines only)") from None
     except yaml.YAMLError as exc:
         raise InputError(f"is not valid YAML: {exc}", file=path) from None
     except RecursionError:

@@ -197,12 +197,21 @@ def read_known_gaps(path: Path | None) -> dict[str, str]:
     import yaml
 
     path = Path(path)
+    if path.is_dir():
+        raise InputError("is a folder", file=path, expected="a known_gaps.yaml file")
     if not path.is_file():
         raise InputError("file not found", file=path, expected="a known_gaps.yaml")
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except UnicodeDecodeError as exc:
+        raise InputError(f"is not UTF-8 text (byte {exc.start})", file=path,
+                         expected="the file saved as UTF-8 text") from None
     except yaml.YAMLError as exc:
-        raise InputError(f"is not valid YAML: {exc}", file=path) from None
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or "cannot be read"
+        raise InputError(f"is not valid YAML: {problem}", file=path,
+                         line=None if mark is None else mark.line + 1,
+                         expected="lines 'case/comparison: \"reason\"'") from None
     if not isinstance(data, dict) or not all(isinstance(k, str) and isinstance(v, str)
                                              for k, v in data.items()):
         raise InputError("must map 'case/comparison' to the reason of the gap", file=path)
@@ -362,7 +371,9 @@ def evaluate(cases_root: str | Path | None = None, *, known_gaps: str | Path | N
     present = {c.name for c in outcomes}
     problems = tuple(
         f"{known_gaps}: {key!r} names no comparison of case {key.split('/')[0]}"
-        for key in gaps if key.split("/")[0] in present and key.removesuffix(" peers") not in names)
+        if key.split("/")[0] in present else
+        f"{known_gaps}: {key!r} names no case in {root}"
+        for key in gaps if key.removesuffix(" peers") not in names)
     targets = _drag_targets(drag_cmp) if drag_cmp is not None else ()
     return ValidationOutcome(cases=tuple(outcomes), targets=targets, problems=problems,
                              cases_root=root, known_gaps_file=None if known_gaps is None
