@@ -230,6 +230,10 @@ def test_multi_stage_report_shows_every_stage_not_only_the_first(reports):
                   "stage 1 (sustainer) ignition", "Aerodynamics of every configuration",
                   "Mass of every configuration", "the downwash of a fin set"):
         assert words in html, words
+    # the roll of every configuration, in a section of its own as for one stage
+    roll = html[html.index('<section id="roll">'):]
+    roll = roll[:roll.index("</section>")]
+    assert "Configuration 1" in roll and "Configuration 2" in roll
     # a RocketPy script would fly the whole stack on the booster alone
     assert not (folder / "rocketpy_flight.py").exists()
     # the upper stage's stability where it starts and where its motor lights

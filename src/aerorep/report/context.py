@@ -207,7 +207,12 @@ def _context(results: Results, *, timestamp: datetime | None = None,
     if stack is not None:
         from aerorep.report.stack_section import stack_section
 
-        sections = [sec for sec in sections if sec.id not in ("dynamic", "roll", "wind")]
+        from aerorep.report.stack_section import stack_roll_items
+
+        sections = [sec for sec in sections if sec.id not in ("dynamic", "wind")]
+        for sec in sections:
+            if sec.id == "roll":
+                sec.items[:] = stack_roll_items(stack)
         for sec in sections:
             if sec.id == "mass":
                 sec.items.insert(0, Row("Configuration 1", "the whole stack on the first "

@@ -627,7 +627,9 @@ def _pct(a: float, b: float) -> str:
 
 
 # ------------------------------------------------------------------------------- roll
-def roll_section(results: Results) -> list:
+def roll_section(results: Results, key: str = "roll") -> list:
+    """Section "Roll" of ``results`` (anything with its ``vehicle`` and ``stability``);
+    ``key`` names its figure (one per configuration of a multi-stage vehicle)."""
     stability = results.stability
     vehicle = results.vehicle
     cants = [math.degrees(f.cant) for f in vehicle.fins]
@@ -653,7 +655,7 @@ def roll_section(results: Results) -> list:
                               ("ω_n pitch", t, np.asarray(stability.history.natural_frequency_rad_s))],
                              [(f"crossing {k + 1}", c["time_s"], c["frequency_rad_s"])
                               for k, c in enumerate(stability.roll_resonance)])], height=3.2)
-    items.append(FigureData("roll", "Roll rate against the pitch natural frequency: where they "
+    items.append(FigureData(key, "Roll rate against the pitch natural frequency: where they "
                             "cross, the roll passes through resonance with the short-period "
                             "mode (Fig. 14.7). The steady rate is the one the roll would have "
                             "without inertia; the roll lags it, and keeps its spin where the "

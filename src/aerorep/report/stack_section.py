@@ -124,6 +124,10 @@ def stack_section(stack_results) -> list:
                      "at separation (position and velocity of the nose continuous, the state "
                      "moved to the new cg); a coast between separation and ignition; the spent "
                      "stages' own flights are not followed"))
+    items.append(Row("Not evaluated here", "for a multi-stage vehicle, the weathercocking "
+                     "study of a single-stage report's section 'Wind' (its still-air and "
+                     "head-wind flights) and its velocity budget; the staged flight flies the "
+                     "vehicle file's wind"))
     return items
 
 
@@ -252,3 +256,20 @@ def stack_input_files(stack_results) -> list[dict]:
             if entry not in out:
                 out.append(entry)
     return out
+
+
+def stack_roll_items(stack_results) -> list:
+    """Section "Roll" of a multi-stage vehicle: :func:`roll_section` for every configuration
+    that flies, each from the spin the one before left it."""
+    from types import SimpleNamespace
+
+    from aerorep.report.flight_section import roll_section
+
+    items: list = []
+    for c in stack_results.configurations:
+        if c.stability is None:
+            continue
+        items.append(Row(f"Configuration {c.index + 1}", c.vehicle.name))
+        items.extend(roll_section(SimpleNamespace(vehicle=c.vehicle, stability=c.stability),
+                                  key=f"roll-{c.index + 1}"))
+    return items or [Row("Roll", "not evaluated: no free flight")]
