@@ -122,7 +122,7 @@ def _context(results: Results, *, timestamp: datetime | None = None,
     "OpenRocket comparison"). ``stack``: the :class:`~aerorep.results_stack.StackResults` of
     a multi-stage vehicle, whose configuration 1 (the whole stack) ``results`` describes,
     with the staged flight as its ``flight``: the per-configuration stability goes into a
-    section "Stages" in place of "Dynamic stability", "Roll" and "Wind".
+    section "Stages" in place of "Dynamic stability" and "Wind", and "Roll" per configuration.
     """
     timestamp = timestamp or build_timestamp()
     vehicle = results.vehicle
