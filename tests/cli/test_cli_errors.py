@@ -390,3 +390,12 @@ def test_a_control_character_is_named_with_its_line(tmp_path):
     assert result.returncode == 2
     assert f"{path}:4: holds the control character #x0000" in result.stderr
     assert "<unicode string>" not in result.stderr
+
+
+def test_a_key_that_is_not_a_name_is_named_with_its_line(tmp_path):
+    path = tmp_path / "k.yaml"
+    text = good_text() + "42: x\n"
+    path.write_text(text, encoding="utf-8")
+    result = run("check", str(path))
+    assert result.returncode == 2
+    assert f"{path}:{len(text.splitlines())}: has a key 42 that is not a name" in result.stderr

@@ -66,7 +66,13 @@ class Reader:
                              "keys " + ", ".join(keys))
         for key in value:
             if not isinstance(key, str):
-                raise self.error(path, f"has a key {key!r} that is not a name")
+                error = self.error(path, f"has a key {key!r} that is not a name",
+                                   "key names such as " + ", ".join(keys[:3]))
+                if error.line is None:  # the top level has no line of its own: the key's
+                    error = InputError(error.problem, file=self.path, key=error.key,
+                                       line=self.line(path + (str(key),)),
+                                       expected=error.expected)
+                raise error
             if key not in keys:
                 close = difflib.get_close_matches(key, keys, n=1, cutoff=0.6)
                 hint = f"; did you mean '{close[0]}'?" if close else ""
