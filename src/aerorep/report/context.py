@@ -180,7 +180,7 @@ def _context(results: Results, *, timestamp: datetime | None = None,
                                  if k not in ("elapsed_s", "flight_time_s", "flights_per_second")}
     automatic = _automatic_checks(summary)
     if stack is not None:
-        from aerorep.report.stack_section import stack_motor_items
+        from aerorep.report.stack_section import stack_motor_items, stack_roll_items, stack_section
     sections = [
         Section("checks", "Design-review checks", [_requirements_table(checks), automatic]),
         Section("vehicle", "Vehicle",
@@ -199,20 +199,14 @@ def _context(results: Results, *, timestamp: datetime | None = None,
             results, None if stack is None else
             tuple(c.vehicle.reference_diameter for c in stack.configurations))),
         Section("dynamic", "Dynamic stability", dynamic_section(results)),
-        Section("roll", "Roll", roll_section(results)),
+        Section("roll", "Roll", roll_section(results) if stack is None else
+                stack_roll_items(stack)),
         Section("wind", "Wind", wind_section(results)),
         Section("drag-loss", "Drag losses and culmination altitude", drag_loss_section(results)),
         Section("atmosphere", "Atmosphere", _atmosphere(vehicle, summary.get("apogee_m"))),
     ]
     if stack is not None:
-        from aerorep.report.stack_section import stack_section
-
-        from aerorep.report.stack_section import stack_roll_items
-
         sections = [sec for sec in sections if sec.id not in ("dynamic", "wind")]
-        for sec in sections:
-            if sec.id == "roll":
-                sec.items[:] = stack_roll_items(stack)
         for sec in sections:
             if sec.id == "mass":
                 sec.items.insert(0, Row("Configuration 1", "the whole stack on the first "
