@@ -423,3 +423,22 @@ def test_history_refuses_bad_samples(change):
     with pytest.raises(InputError):
         short_period_history(change(flight_samples()), reference_area_m2=S,
                              reference_length_m=D, x_exit_m=2.3)
+
+
+@pytest.mark.parametrize("flight_path_term", [False, True])
+def test_a_gust_step_weathercocks_the_body_to_minus_wg_over_v(flight_path_term):
+    """Closed form behind the report's gust figures: after a step w_g the stiffness drives
+    the angle the air meets, alpha + w_g/V, back to 0, so the body's alpha settles at
+    -w_g/V (the final value of (14.3-5b) with the gust's equivalent angle); the report
+    plots alpha + w_g/V, which starts at w_g/V and returns to 0."""
+    v = 250.0
+    system = short_period_system(c1_n_m_s=40.0, c2_n_m=2.0e4, pitch_inertia_kg_m2=5.0,
+                                 speed_m_s=v, flight_path_term=flight_path_term,
+                                 normal_force_slope_n_per_rad=3.0e4, mass_kg=20.0,
+                                 thrust_n=1000.0)
+    step, _ = step_and_impulse(system, 20.0)
+    alpha = np.asarray(step.outputs)[0, 1, :]  # output alpha, input w_g
+    air = alpha + 1.0 / v
+    assert air[0] == pytest.approx(1.0 / v, rel=1e-9)
+    assert alpha[-1] == pytest.approx(-1.0 / v, rel=1e-4)
+    assert abs(air[-1]) < 1e-4 / v
