@@ -149,6 +149,78 @@ def test_tip_cone_loss_against_direct_quadrature(mach):
     assert float(got_moment) == pytest.approx(moment, rel=1e-8)
 
 
+def _evvard_lift_slope(fin, mach):
+    """C_L_alpha of the two-panel wing in forward flow by Evvard's method (NACA Report 951).
+
+    Independent of the tip-cone strips: the upper-surface potential at P = (x, y) is
+    (U alpha / pi) I, I the integral of 1 / sqrt((x - xi)^2 - beta^2 (y - eta)^2) over the
+    wing inside P's forward Mach cone less, at each tip, the area between the tip and the
+    Mach line reflected from where P's forward Mach line meets it (the diaphragm). The
+    eta-integral is an arcsine; a strip carries (4/pi) I at its trailing edge. Panels
+    span eta in [0, 2s], root at eta = s; both edges supersonic, tips' cones apart.
+    """
+    from scipy.integrate import quad
+
+    beta = math.sqrt(mach * mach - 1.0)
+    s, cr, ct = fin.span, fin.root_chord, fin.tip_chord
+    t_le, t_te = fin.sweep / s, (fin.sweep + ct - cr) / s
+
+    def inner(xi, x, y):
+        u = x - xi
+        lo, hi = y - u / beta, y + u / beta
+        if t_le > 0.0:
+            lo, hi = max(lo, s - xi / t_le), min(hi, s + xi / t_le)
+        lo, hi = max(lo, 0.0, (x - beta * y - xi) / beta), min(
+            hi, 2 * s, 2 * s - (x - beta * (2 * s - y) - xi) / beta)
+        if hi <= lo or u <= 0.0:
+            return 0.0
+        return (math.asin(min(1.0, beta * (hi - y) / u))
+                - math.asin(max(-1.0, beta * (lo - y) / u))) / beta
+
+    def strip(y):
+        x = cr + t_te * abs(y - s)
+        kinks = sorted({p for p in (x - beta * y, x - beta * (2 * s - y), t_le * abs(y - s))
+                        if 0.0 < p < x})
+        value = quad(inner, 0.0, x, args=(x, y), points=kinks or None, limit=200,
+                     epsrel=1e-9)[0]
+        return 4.0 / PI * value
+
+    lift = quad(strip, 0.0, 2 * s, points=[s], limit=100, epsrel=1e-8)[0]
+    return lift / (2.0 * fin.planform_area)
+
+
+@pytest.mark.parametrize("geometry, mach, tol", [
+    # clipped delta, unswept trailing edge (the Arcas Robin fin): exact by reversed flow
+    (dict(root=0.0859, tip=0.0550, span=0.0534, sweep=0.0309), 1.5, 1e-6),
+    (dict(root=0.0859, tip=0.0550, span=0.0534, sweep=0.0309), 2.3, 1e-6),
+    # unswept leading edge, swept trailing edge: exact in forward flow
+    (dict(root=0.10, tip=0.06, span=0.1, sweep=0.0), 1.6, 1e-6),
+    # 30 deg parallelogram: both approximate; the weighted mean is 3.5 % low at M 1.6
+    (dict(root=0.10, tip=0.10, span=0.1, sweep=0.1 * math.tan(math.radians(30))), 1.6, 0.04),
+])
+def test_supersonic_lift_against_evvard_source_solution(geometry, mach, tol):
+    """Linear-theory C_L_alpha of trapezoids with supersonic edges against Evvard's
+    forward-flow solution, integrated independently (reference values: forward-flow strips
+    alone were 14.5 % high for the clipped delta at M 1.5)."""
+    fin = _fin(**geometry)
+    assert mach >= fins.supersonic_start_mach(fin)
+    expected = _evvard_lift_slope(fin, mach)
+    assert float(_per_area(fin, mach)) == pytest.approx(expected, rel=tol)
+
+
+def test_supersonic_lift_is_reversible():
+    """The reverse-flow theorem (Brown, NACA Report 986): the wing flown backwards (leading
+    and trailing edges exchanged, tan Lambda_LE' = -tan Lambda_TE) has the same lift."""
+    fin = TAPERED
+    reversed_fin = _fin(root=fin.root_chord, tip=fin.tip_chord, span=fin.span,
+                        sweep=fin.root_chord - fin.sweep - fin.tip_chord)
+    assert math.tan(reversed_fin.leading_edge_sweep_angle) == pytest.approx(
+        -math.tan(fin.trailing_edge_sweep_angle), rel=ROUND)
+    for mach in (2.0, 3.0):
+        assert float(fins.panel_lift_slope_ackeret_tip_cone(reversed_fin, mach)) == pytest.approx(
+            float(fins.panel_lift_slope_ackeret_tip_cone(fin, mach)), rel=ROUND)
+
+
 def test_supersonic_start_mach():
     """1.2 for unswept edges; 1.2 / cos(Lambda_LE) for a swept LE; the tip-cone condition
     sqrt(1 + (c_t / 2s)^2) for a low-aspect-ratio rectangle (A = 0.5 -> M = sqrt 5)."""

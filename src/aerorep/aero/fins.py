@@ -16,8 +16,9 @@ Two method sets (:data:`FIN_METHODS`):
       centre of pressure at the quarter chord of the MAC (Barrowman [1]_ [2]_);
     * supersonic, from :func:`supersonic_start_mach`: linear (Ackeret) strip
       theory, (14.2-7), less the lift lost in the Mach cone of each panel tip,
-      integrated from the conical tip solution of a rectangular wing [6]_;
-      exactly (14.2-8) for a rectangular panel; the centre of pressure is the
+      integrated from the conical tip solution of a rectangular wing [6]_,
+      in forward or (reverse-flow theorem [13]_) reversed flow, whichever
+      has the unswept edge at the tip; exactly (14.2-8) for a rectangular panel; the centre of pressure is the
       load centroid of the same distribution (NACA 1307 eq. (63) for a
       rectangular panel [5]_); the Busemann third-order term adds
       (K3 / K1) alpha^2 to C_N / alpha [1]_ [9]_, held beyond the shock
@@ -69,6 +70,13 @@ References
 .. [12] R. T. Jones, "Wing plan forms for high-speed flight", NACA Report
    863, 1947 (simple sweep theory: the Mach number normal to an edge
    governs the flow about it).
+.. [13] C. E. Brown, "The reversibility theorem for thin airfoils in subsonic
+   and supersonic flow", NACA Report 986, 1950 (a flat wing has the same lift
+   in forward and reversed flow at the same Mach number).
+.. [14] J. C. Evvard, "Use of source distributions for evaluating theoretical
+   aerodynamics of thin finite wings at supersonic speeds", NACA Report 951,
+   1950 (the diaphragm of a subsonic side edge cancels the wing area between
+   the tip and the Mach line reflected from it).
 """
 
 from __future__ import annotations
@@ -330,8 +338,13 @@ def _tip_cone_strips(x_len, b):
     return np.where(inside, deficit, 0.0), np.where(inside, moment, 0.0)
 
 
-def _tip_cone_loss(fin: FinSet, beta):
+def _tip_cone_loss(fin: FinSet, beta, *, reverse: bool = False):
     """Lift deficit area [m^2] and its moment about the tip LE [m^3] of one panel tip cone.
+
+    ``reverse=True`` gives the deficit of the same wing in reversed flow (only the
+    area is meaningful then): its leading edge is the trailing edge, and its
+    trailing edge at distance d from the tip lies c_t + d tan(Lambda_LE) behind
+    the tip, that is t_TE = -tan(Lambda_LE) below.
 
     The cone spreads inboard from the tip leading edge along the Mach line
     x' = beta d; where it crosses the root it continues onto the mirror panel
@@ -345,7 +358,7 @@ def _tip_cone_loss(fin: FinSet, beta):
     """
     beta = np.asarray(beta, dtype=float)[..., None]
     s, ct = fin.span, fin.tip_chord
-    t_te = (fin.sweep + ct - fin.root_chord) / s
+    t_te = -fin.sweep / s if reverse else (fin.sweep + ct - fin.root_chord) / s
     if ct <= 0.0:
         zero = np.zeros(beta.shape[:-1])
         return zero, zero
@@ -381,6 +394,19 @@ def _supersonic_beta(fin: FinSet, mach) -> np.ndarray:
     return np.sqrt(m * m - 1.0)
 
 
+def _reverse_flow_weight(fin: FinSet) -> float:
+    """Weight of the reversed-flow tip loss: |tan Lambda_LE| / (|tan Lambda_LE| + |tan Lambda_TE|).
+
+    1 for an unswept trailing edge and 0 for an unswept leading edge, the two
+    cases where the rectangular tip-cone solution is exact in one of the two
+    flow directions (see :func:`panel_lift_slope_ackeret_tip_cone`); a
+    rectangle (both 0, both directions exact and equal) gets 1/2.
+    """
+    t_le = abs(math.tan(fin.leading_edge_sweep_angle))
+    t_te = abs(math.tan(fin.trailing_edge_sweep_angle))
+    return 0.5 if t_le + t_te == 0.0 else t_le / (t_le + t_te)
+
+
 def panel_lift_slope_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
     """Supersonic lift-curve slope of the two-panel wing on its area, linear theory, tip losses.
 
@@ -389,13 +415,24 @@ def panel_lift_slope_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
     the lift D lost in the Mach cone of the panel tip, integrated from the
     conical tip solution of a rectangular wing [6]_ (see :func:`_tip_cone_loss`).
 
+    That solution is exact where the edge at the cone's apex is unswept. In
+    forward flow the apex is the tip's leading edge; by the reverse-flow
+    theorem [13]_ the lift is also that of the wing flown backwards, whose cone
+    starts at the tip's trailing edge. So D is exact for an unswept leading edge
+    (forward flow) and for an unswept trailing edge (reversed flow, the
+    clipped delta of most rocket fins); between them D is the mean of the two
+    weighted by :func:`_reverse_flow_weight`, which is continuous in the
+    planform. Checked against Evvard's source-distribution solution of the
+    forward flow [14]_ (numerical quadrature, ``tests/unit/test_aero_fins.py``):
+    exact for both unswept cases, and 3.5 % low for a 30 deg parallelogram at
+    M 1.6, where forward flow alone was 6.4 % high and reversed flow alone
+    13 % low. For the Arcas Robin fin (30 deg leading edge, unswept trailing
+    edge) the forward-flow form used until December 2026 was 14.5 % high at
+    M 1.5 and 1.4 % at M 3.
+
     For a rectangular panel D = c^2 / (4 beta) and this is exactly (14.2-8),
-    C_L_alpha = (4/beta)(1 - 1/(2 beta A)), valid for beta A >= 1. For other
-    trapezoids with supersonic edges the strip value 4/beta is exact when the
-    trailing edge is unswept (the lift of a flat wing with supersonic edges
-    depends only on its trailing edge, by the reverse-flow theorem: 4/beta for
-    a delta [7]_); the tip-cone loss of a swept leading edge is approximated by the
-    unswept one.
+    C_L_alpha = (4/beta)(1 - 1/(2 beta A)), valid for beta A >= 1. A delta with
+    supersonic edges has no tip and 4/beta [7]_.
 
     Parameters
     ----------
@@ -416,7 +453,10 @@ def panel_lift_slope_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
         C_L_alpha [1/rad] on the panels' own area.
     """
     beta = _supersonic_beta(fin, mach)
-    deficit, _ = _tip_cone_loss(fin, beta)
+    forward, _ = _tip_cone_loss(fin, beta)
+    reverse, _ = _tip_cone_loss(fin, beta, reverse=True)
+    weight = _reverse_flow_weight(fin)
+    deficit = weight * reverse + (1.0 - weight) * forward
     return (4.0 / beta) * (1.0 - deficit / fin.planform_area)
 
 
@@ -431,6 +471,12 @@ def panel_center_of_pressure_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
     For a rectangular panel this is NACA 1307 eq. (63) [5]_ with its exact
     constant, x_cp / c = (A beta - 2/3) / (2 A beta - 1); it moves aft towards
     the centroid (the MAC mid-point) as beta grows.
+
+    This is the forward-flow distribution: the reverse-flow theorem that gives
+    the lift of a swept leading edge exactly gives no moment. For a swept
+    leading edge it is therefore approximate: on the Arcas Robin fin at M 1.5
+    Evvard's solution [14]_ puts the panel load 0.032 root chords further
+    forward (0.5065 against 0.5388 c_r behind the root leading edge).
     """
     beta = _supersonic_beta(fin, mach)
     deficit, moment = _tip_cone_loss(fin, beta)
