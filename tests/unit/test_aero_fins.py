@@ -191,12 +191,12 @@ def _evvard_lift_slope(fin, mach):
 
 @pytest.mark.parametrize("geometry, mach, tol", [
     # clipped delta, unswept trailing edge (the Arcas Robin fin): exact by reversed flow
-    (dict(root=0.0859, tip=0.0550, span=0.0534, sweep=0.0309), 1.5, 1e-6),
-    (dict(root=0.0859, tip=0.0550, span=0.0534, sweep=0.0309), 2.3, 1e-6),
+    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 1.5, 1e-6),
+    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 2.3, 1e-6),
     # unswept leading edge, swept trailing edge: exact in forward flow
-    (dict(root=0.10, tip=0.06, span=0.1, sweep=0.0), 1.6, 1e-6),
+    ({"root": 0.10, "tip": 0.06, "span": 0.1, "sweep": 0.0}, 1.6, 1e-6),
     # 30 deg parallelogram: both approximate; the weighted mean is 3.5 % low at M 1.6
-    (dict(root=0.10, tip=0.10, span=0.1, sweep=0.1 * math.tan(math.radians(30))), 1.6, 0.04),
+    ({"root": 0.10, "tip": 0.10, "span": 0.1, "sweep": 0.1 * math.tan(math.radians(30))}, 1.6, 0.04),
 ])
 def test_supersonic_lift_against_evvard_source_solution(geometry, mach, tol):
     """Linear-theory C_L_alpha of trapezoids with supersonic edges against Evvard's
@@ -206,6 +206,41 @@ def test_supersonic_lift_against_evvard_source_solution(geometry, mach, tol):
     assert mach >= fins.supersonic_start_mach(fin)
     expected = _evvard_lift_slope(fin, mach)
     assert float(_per_area(fin, mach)) == pytest.approx(expected, rel=tol)
+
+
+def test_delta_linear_theory_limits():
+    """A delta with an unswept trailing edge, tan(eps) = s / c_r = 0.5 (A = 4 tan eps = 2):
+    slender-wing theory pi A / 2 as M -> 1 (E(k -> 1) = 1); 4/beta from the sonic leading
+    edge (beta tan eps = 1, M = sqrt 5), continuous there, where linear theory's d/dbeta
+    halves: -2 tan^2 eps below (d(k^2)/dbeta with E ~ (pi/2)(1 - k^2/4)) against -4/beta^2
+    above; the load centroid 2/3 c_r behind the apex from M 1.2 (conical loading)."""
+    fin = _fin(root=0.2, tip=0.0, span=0.1, sweep=0.2)
+    tan_eps = 0.5
+    assert fin.aspect_ratio == pytest.approx(4 * tan_eps, rel=ROUND)
+    near_one = float(fins.panel_lift_slope_delta_stewart(fin, 1.0 + 1e-9))
+    assert near_one == pytest.approx(PI * fin.aspect_ratio / 2, rel=1e-6)
+    sonic = math.sqrt(1 + 1 / tan_eps**2)
+    h = 1e-6
+    beta = math.sqrt(sonic**2 - 1)
+
+    def slope_in_beta(b):
+        return float(fins.panel_lift_slope_delta_stewart(fin, math.sqrt(1 + b * b)))
+
+    assert slope_in_beta(beta) == pytest.approx(4 / beta, rel=1e-12)
+    below = (slope_in_beta(beta - h) - slope_in_beta(beta - 2 * h)) / h
+    above = (slope_in_beta(beta + 2 * h) - slope_in_beta(beta + h)) / h
+    assert below == pytest.approx(-2 * tan_eps**2, rel=1e-4)
+    assert above == pytest.approx(-4 * tan_eps**2, rel=1e-4)
+    assert fins.supersonic_start_mach(fin) == pytest.approx(1.2, rel=ROUND)
+    for m in (1.2, 1.5, 3.0):
+        assert float(fins.fin_center_of_pressure(fin, m)) == pytest.approx(
+            fin.leading_edge + 2 / 3 * fin.root_chord, rel=ROUND)
+        assert float(_per_area(fin, m)) == pytest.approx(
+            float(fins.panel_lift_slope_delta_stewart(fin, m)), rel=ROUND)
+    with pytest.raises(InputError):
+        fins.panel_lift_slope_delta_stewart(TAPERED, 2.0)
+    with pytest.raises(OutOfRangeError):
+        fins.panel_lift_slope_delta_stewart(fin, 0.9)
 
 
 def test_supersonic_lift_is_reversible():
@@ -266,13 +301,19 @@ FINE = np.linspace(0.0, 6.0, 60001)  # dM = 1e-4
 def test_aerorep_is_smooth_in_mach(fin):
     """No jump at any Mach and a continuous first derivative: with dM = 1e-4 a C1 function
     changes by O(dM) per step and its first differences by O(dM^2) (1e-8 scale); a jump of
-    1e-3 in value or a kink of 1e-3 in slope would show up 100 times larger."""
+    1e-3 in value or a kink of 1e-3 in slope would show up 100 times larger. A delta's
+    linear theory has one kink, at the sonic leading edge (test_delta_linear_theory_limits):
+    its slope is checked away from it."""
+    sonic = 1.0 / math.cos(fin.leading_edge_sweep_angle) if fin.tip_chord == 0.0 else None
+    smooth = np.ones(FINE.size - 2, dtype=bool)
+    if sonic is not None:
+        smooth = np.abs(FINE[1:-1] - sonic) > 2e-4
     for values in (_per_area(fin, FINE), fins.fin_center_of_pressure(fin, FINE) / fin.root_chord):
         assert np.all(np.isfinite(values))
         step = np.abs(np.diff(values)) / np.max(np.abs(values))
         assert step.max() < 2e-4
         curvature = np.abs(np.diff(values, 2)) / np.max(np.abs(values))
-        assert curvature.max() < 1e-5
+        assert curvature[smooth].max() < 1e-5
 
 
 @pytest.mark.parametrize("fin", [RECT, TAPERED, _alpha_iii(4)], ids=["rect", "tapered", "alpha3"])
@@ -503,7 +544,15 @@ def test_no_third_order_term_behind_a_subsonic_leading_edge():
     ratios = [float(fins.fin_set_normal_force(fin, m, a, s) / (
         fins.fin_set_normal_force_slope(fin, m, s) * a)) for m in (edge + 1e-3, 4.3, 5.0)]
     assert 1.0 < ratios[0] < 1.0 + 1e-5 and ratios[0] < ratios[1]
-    assert fins.supersonic_start_mach(fin) > edge
+    # full from 1.2 / cos(Lambda_LE), although the delta's linear theory starts at M 1.2
+    assert fins.supersonic_start_mach(fin) == pytest.approx(1.2, rel=ROUND)
+    full = 1.2 / math.cos(fin.leading_edge_sweep_angle)
+    for m in (full, 5.0):
+        held = min(a, float(fins.shock_detachment_angle(m)))
+        expected = 1.0 + float(fins._third_order_ratio(np.array(m))) * held * held
+        ratio = fins.fin_set_normal_force(fin, m, a, s) / (fins.fin_set_normal_force_slope(
+            fin, m, s) * a)
+        assert float(ratio) == pytest.approx(expected, rel=1e-12)
 
 
 def test_openrocket_stall_cap():

@@ -3,7 +3,8 @@
 # enough for the comparison to pass, the test fails and the entry must be removed.
 # Numbers: RMS error (C_N_alpha in 1/rad, CP in calibres) and failing points, measured
 # 2026-12-15 with the methods of aerorep.aero at that date (the supersonic fin lift by
-# the reverse-flow theorem, aerorep.aero.fins.panel_lift_slope_ackeret_tip_cone; the body's cross-flow lift
+# the reverse-flow theorem, aerorep.aero.fins.panel_lift_slope_ackeret_tip_cone, and a
+# delta's by its linear theory, panel_lift_slope_delta_stewart; the body's cross-flow lift
 # developing along the body, aerorep.aero.body.crossflow_development_impulsive_flow, whose
 # one length was calibrated on the two fins-off Arcas Robin cases: the short one is below,
 # the long one now passes).
@@ -35,7 +36,7 @@ parametric-fin-body-fin5/cm_subsonic_transonic: "1 of 3 outside (M 0.9, 0.61 aga
 parametric-fin-body-fin5/cm_subsonic_transonic peers: "RMS 0.52 against OpenRocket 15.03's 0.13 at M <= 1.2"
 # Sooy & Schmidt finned body, M 2.01, to 30 deg (its 75 deg delta fins have a subsonic
 # leading edge: no Busemann non-linearity, aerorep.aero.fins._aerorep_nonlinear_terms)
-sooy-finned-body/cn_vs_alpha peers: "RMS 0.106 against AP98 0.084 (DATCOM 97 0.25, beaten): -4 to -6 % at 14-20 deg, +3.3 to +3.6 % at 26-28 deg"
-sooy-finned-body/cm_vs_alpha peers: "RMS 0.66 against AP98 0.33 and DATCOM 97 0.51: 14 to 24 % too negative from 16 deg (the fins' share at high alpha; no body-vortex downwash on the fins)"
-sooy-finned-body/cp_vs_alpha: "1 of 7 outside: at 0 deg 0.26 calibre forward of the tunnel's (allowance 0.25); 5-30 deg within, RMS 0.20 calibre"
-sooy-finned-body/cp_vs_alpha peers: "RMS 0.20 calibre against DATCOM 97 0.10 and AP98 0.12"
+sooy-finned-body/cn_vs_alpha peers: "RMS 0.114 against AP98 0.084 (DATCOM 97 0.25, beaten): -3 to -5 % at 14-20 deg, +2.6 to +4.5 % at 24-28 deg"
+sooy-finned-body/cm_vs_alpha peers: "RMS 0.97 against AP98 0.33 and DATCOM 97 0.51: 13 to 33 % too negative from 10 deg (the fins' share at high alpha; no body-vortex downwash on the fins). The fins' delta linear theory (aerorep.aero.fins.panel_lift_slope_delta_stewart, since 2026-12-15) puts their load at the conical centroid; the Mach 0.8-4.6 bridge it replaced had it 0.11 root chord forward and matched better here (RMS 0.66)"
+sooy-finned-body/cp_vs_alpha: "3 of 7 outside: 0.31, 0.33 and 0.29 calibre aft at 15, 20 and 25 deg (allowance 0.25); 0-10 deg within 0.11 (0 deg was 0.26 forward before the delta linear theory), RMS 0.23 calibre"
+sooy-finned-body/cp_vs_alpha peers: "RMS 0.23 calibre against DATCOM 97 0.10 and AP98 0.12"

@@ -24,6 +24,11 @@ Two method sets (:data:`FIN_METHODS`):
       (K3 / K1) alpha^2 to C_N / alpha [1]_ [9]_, held beyond the shock
       detachment angle, where the leading edge is supersonic
       (M cos(Lambda_LE) > 1; none behind a subsonic one);
+    * a delta with an unswept trailing edge has linear theory for a subsonic
+      leading edge too (Stewart's conical solution [7]_), so its supersonic
+      theory starts at M 1.2 and its load centroid is 2/3 of the root chord;
+      a clipped delta (tip chord > 0) with a subsonic leading edge is bridged,
+      so results change in kind between a tip chord of zero and a tiny one;
     * transonic: a cubic Hermite bridge in Mach between the two, so value and
       first derivative are continuous at every Mach number.
 
@@ -55,7 +60,9 @@ References
    Addison-Wesley, 1965, ch. 7.
 .. [7] A. E. Puckett and H. J. Stewart, "Aerodynamic performance of delta
    wings at supersonic speeds", J. Aeronaut. Sci. 14 (1947) 567-578 (a delta
-   with supersonic edges has C_L_alpha = 4/beta).
+   with supersonic edges has C_L_alpha = 4/beta; with subsonic edges
+   2 pi tan(epsilon) / E(k), from H. J. Stewart, "The lift of a delta wing at
+   supersonic speeds", Q. Appl. Math. 4 (1946) 246-254).
 .. [8] OpenRocket, ``core/.../aerodynamics/barrowman/FinSetCalc.java``
    (openrocket/openrocket, the version of commit 8fa969d8, 2025-11-02, before
    the NACA-1307 interference of pull requests #3220 and #3263 and the cp
@@ -85,6 +92,7 @@ import math
 import numbers
 
 import numpy as np
+from scipy.special import ellipe
 
 from aerorep.constants import GAMMA_AIR
 from aerorep.errors import InputError, OutOfRangeError
@@ -306,12 +314,83 @@ def supersonic_start_mach(fin: FinSet) -> float:
     * sqrt(1 + (c_t / 2s)^2): the Mach cone from one panel's tip leading edge
       must not reach the opposite panel's tip chord (beta A >= 1 for a
       rectangular fin), where the tip-loss superposition stops being exact.
+
+    A delta with an unswept trailing edge (:func:`_is_plain_delta`) has an exact
+    linear theory for a subsonic leading edge as well
+    (:func:`panel_lift_slope_delta_stewart`), so only its trailing edge counts:
+    it starts at M 1.2.
     """
     fin = _check_fin(fin)
+    if _is_plain_delta(fin):
+        return TRANSONIC_MACH[1]
     cos_edge = min(math.cos(fin.leading_edge_sweep_angle), math.cos(fin.trailing_edge_sweep_angle))
     normal = TRANSONIC_MACH[1] / cos_edge
     cone = math.sqrt(1.0 + (fin.tip_chord / (2.0 * fin.span)) ** 2)
     return max(normal, cone)
+
+
+def _is_plain_delta(fin: FinSet) -> bool:
+    """True for a delta panel (tip chord 0) whose trailing edge is unswept (tip above the root TE)."""
+    return fin.tip_chord <= 0.0 and abs(fin.sweep - fin.root_chord) <= 1e-12 * fin.root_chord
+
+
+def panel_lift_slope_delta_stewart(fin: FinSet, mach) -> np.ndarray:
+    """Supersonic lift-curve slope of a delta wing on its area, linear theory [-/rad].
+
+    The two panels joined at their roots form a delta of semi-apex angle
+    epsilon, tan(epsilon) = s / x_tip = cot(Lambda_LE). With m = beta tan(epsilon):
+
+    * m < 1, subsonic leading edge (Stewart's conical solution, as in Puckett
+      & Stewart [7]_): C_L_alpha = 2 pi tan(epsilon) / E(k), k = sqrt(1 - m^2),
+      E the complete elliptic integral of the second kind;
+    * m >= 1, supersonic leading edge: 4 / beta, Ackeret's two-dimensional
+      value (14.2-7), exact for a delta [7]_.
+
+    Continuous at the sonic leading edge (E(0) = pi/2), where linear theory has
+    a kink, and 2 pi tan(epsilon) = pi A / 2 as beta -> 0 (slender-wing theory).
+    Valid for a flat delta with an unswept trailing edge, from M 1.2
+    (:func:`supersonic_start_mach`); the loading is conical, so the centre of
+    pressure is the centroid, 2/3 of the root chord, at every Mach number.
+    A subsonic leading edge's suction and vortex lift are not in it.
+
+    Parameters
+    ----------
+    fin : FinSet
+        A delta panel with an unswept trailing edge (:func:`_is_plain_delta`).
+    mach : array_like
+        Mach number > 1 [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        C_L_alpha [1/rad] on the panels' own area.
+    """
+    if not _is_plain_delta(fin):
+        raise InputError("panel_lift_slope_delta_stewart needs a delta panel (tip chord 0) "
+                         "with an unswept trailing edge")
+    m = _check_mach(mach)
+    if np.any(m <= 1.0):
+        raise OutOfRangeError("delta-wing linear theory needs M > 1")
+    beta = np.sqrt(m * m - 1.0)
+    tan_eps = fin.span / fin.sweep
+    k_prime = beta * tan_eps
+    sub = k_prime < 1.0
+    parameter = np.where(sub, 1.0 - k_prime * k_prime, 0.0)  # scipy's ellipe takes k^2
+    subsonic_edge = 2.0 * math.pi * tan_eps / ellipe(parameter)
+    return np.where(sub, subsonic_edge, 4.0 / beta)
+
+
+def _supersonic_lift(fin: FinSet):
+    """The linear theory aerorep uses from :func:`supersonic_start_mach`."""
+    if _is_plain_delta(fin):
+        return lambda x: panel_lift_slope_delta_stewart(fin, x)
+    return lambda x: panel_lift_slope_ackeret_tip_cone(fin, x)
+
+
+def _supersonic_center_of_pressure(fin: FinSet):
+    if _is_plain_delta(fin):
+        return lambda x: np.full_like(np.asarray(x, dtype=float), fin.planform_centroid_x)
+    return lambda x: panel_center_of_pressure_ackeret_tip_cone(fin, x)
 
 
 def _tip_cone_strips(x_len, b):
@@ -500,13 +579,12 @@ def _aerorep_panel_lift_slope(fin: FinSet, m: np.ndarray) -> np.ndarray:
     mid = ~(lo | hi)
     if np.any(lo):
         out[lo] = panel_lift_slope_helmbold_diederich(fin, m[lo])
+    sup = _supersonic_lift(fin)
     if np.any(hi):
-        out[hi] = panel_lift_slope_ackeret_tip_cone(fin, m[hi])
+        out[hi] = sup(m[hi])
     if np.any(mid):
         y0 = float(panel_lift_slope_helmbold_diederich(fin, m_sub))
         d0 = float(_helmbold_diederich_mach_derivative(fin, m_sub))
-        def sup(x):
-            return panel_lift_slope_ackeret_tip_cone(fin, x)
         y1 = float(sup(np.array(m_sup)))
         d1 = float(_forward_derivative(sup, np.array(m_sup)))
         out[mid] = _hermite(m[mid], m_sub, m_sup, y0, y1, d0, d1)
@@ -531,7 +609,8 @@ def _aerorep_nonlinear_terms(fin: FinSet, m: np.ndarray):
     and is not used there).
     """
     m_sub = max(TRANSONIC_MACH[0], 1.0 / math.cos(fin.leading_edge_sweep_angle))
-    m_sup = supersonic_start_mach(fin)
+    m_sup = max(supersonic_start_mach(fin),
+                TRANSONIC_MACH[1] / math.cos(fin.leading_edge_sweep_angle))
     g = np.zeros_like(m)
     cap = np.full_like(m, float(shock_detachment_angle(m_sup)))
     hi = m >= m_sup
@@ -550,12 +629,11 @@ def _aerorep_center_of_pressure(fin: FinSet, m: np.ndarray) -> np.ndarray:
     quarter = fin.mac_leading_edge + 0.25 * fin.mac_length
     out = np.full_like(m, quarter)
     hi = m >= m_sup
+    sup = _supersonic_center_of_pressure(fin)
     if np.any(hi):
-        out[hi] = panel_center_of_pressure_ackeret_tip_cone(fin, m[hi])
+        out[hi] = sup(m[hi])
     mid = (m > m_sub) & ~hi
     if np.any(mid):
-        def sup(x):
-            return panel_center_of_pressure_ackeret_tip_cone(fin, x)
         y1 = float(sup(np.array(m_sup)))
         d1 = float(_forward_derivative(sup, np.array(m_sup)))
         out[mid] = _hermite(m[mid], m_sub, m_sup, quarter, y1, 0.0, d1)
@@ -750,7 +828,8 @@ def panel_normal_force_slope(fin: FinSet, mach, reference_area: float, *,
     A_panel / S. ``"aerorep"``: Helmbold-Diederich up to M 0.8
     (:func:`panel_lift_slope_helmbold_diederich`), linear theory with tip
     losses from :func:`supersonic_start_mach`
-    (:func:`panel_lift_slope_ackeret_tip_cone`), a cubic Hermite bridge
+    (:func:`panel_lift_slope_ackeret_tip_cone`; a delta with an unswept
+    trailing edge: :func:`panel_lift_slope_delta_stewart`), a cubic Hermite bridge
     between (value and first derivative continuous). ``"openrocket"``:
     :func:`panel_normal_force_openrocket` at alpha = 0.
 
@@ -848,7 +927,7 @@ def fin_set_normal_force(fin: FinSet, mach, alpha, reference_area: float, *,
               * fin.planform_area / area)
     if method == "openrocket":
         per_area = panel_normal_force_openrocket(fin, m, a)
-        m_b, a_b = np.broadcast_arrays(m, a)
+        _, a_b = np.broadcast_arrays(m, a)
         return factor * per_area * np.sign(a_b) * np.minimum(np.abs(a_b), OPENROCKET_STALL_ANGLE)
     flat = m.astype(float).ravel()
     slope = _aerorep_panel_lift_slope(fin, flat).reshape(m.shape)

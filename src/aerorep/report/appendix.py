@@ -49,6 +49,7 @@ SOURCES = (
     ("Ackeret", r"Ackeret"), ("Busemann", r"Busemann"),
     ("Brown (reverse-flow theorem, NACA Report 986)", r"NACA Report 986"),
     ("Evvard (NACA Report 951)", r"Evvard"),
+    ("Puckett & Stewart, Stewart (delta wings)", r"Puckett"),
     ("NACA Report 1307 (Pitts, Nielsen, Kaattari)", r"NACA Report 1307|NACA 1307"),
     ("NACA TN 3527 (Syvertson & Dennis)", r"TN 3527|Syvertson"),
     ("Washington & Pettis", r"Washington"), ("Allen & Perkins", r"Allen & Perkins|Allen and Perkins"),
