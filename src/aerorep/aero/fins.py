@@ -532,10 +532,12 @@ def panel_lift_slope_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
         C_L_alpha [1/rad] on the panels' own area.
     """
     beta = _supersonic_beta(fin, mach)
-    forward, _ = _tip_cone_loss(fin, beta)
-    reverse, _ = _tip_cone_loss(fin, beta, reverse=True)
     weight = _reverse_flow_weight(fin)
-    deficit = weight * reverse + (1.0 - weight) * forward
+    deficit = 0.0
+    if weight > 0.0:
+        deficit = weight * _tip_cone_loss(fin, beta, reverse=True)[0]
+    if weight < 1.0:
+        deficit = deficit + (1.0 - weight) * _tip_cone_loss(fin, beta)[0]
     return (4.0 / beta) * (1.0 - deficit / fin.planform_area)
 
 
