@@ -157,13 +157,16 @@ def _evvard_lift_slope(fin, mach):
     wing inside P's forward Mach cone less, at each tip, the area between the tip and the
     Mach line reflected from where P's forward Mach line meets it (the diaphragm). The
     eta-integral is an arcsine; a strip carries (4/pi) I at its trailing edge. Panels
-    span eta in [0, 2s], root at eta = s; both edges supersonic, tips' cones apart.
+    span eta in [0, 2s], root at eta = s. Valid (asserted) for supersonic edges, a
+    leading edge swept back or unswept, and c_r <= 2 s beta, so that the two tips'
+    cancelled areas never overlap (each is clipped separately here).
     """
     from scipy.integrate import quad
 
     beta = math.sqrt(mach * mach - 1.0)
     s, cr, ct = fin.span, fin.root_chord, fin.tip_chord
     t_le, t_te = fin.sweep / s, (fin.sweep + ct - cr) / s
+    assert t_le >= 0.0 and cr <= 2.0 * s * beta and max(t_le, abs(t_te)) < beta
 
     def inner(xi, x, y):
         u = x - xi
@@ -189,23 +192,35 @@ def _evvard_lift_slope(fin, mach):
     return lift / (2.0 * fin.planform_area)
 
 
-@pytest.mark.parametrize("geometry, mach, tol", [
+@pytest.mark.parametrize("geometry, mach, error, tol", [
     # clipped delta, unswept trailing edge (the Arcas Robin fin): exact by reversed flow
-    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 1.5, 1e-6),
-    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 2.3, 1e-6),
+    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 1.5, 0.0, 1e-6),
+    ({"root": 0.0859, "tip": 0.0550, "span": 0.0534, "sweep": 0.0309}, 2.3, 0.0, 1e-6),
     # unswept leading edge, swept trailing edge: exact in forward flow
-    ({"root": 0.10, "tip": 0.06, "span": 0.1, "sweep": 0.0}, 1.6, 1e-6),
-    # 30 deg parallelogram: both approximate; the weighted mean is 3.5 % low at M 1.6
-    ({"root": 0.10, "tip": 0.10, "span": 0.1, "sweep": 0.1 * math.tan(math.radians(30))}, 1.6, 0.04),
+    ({"root": 0.10, "tip": 0.06, "span": 0.1, "sweep": 0.0}, 1.6, 0.0, 1e-6),
+    # 30 deg parallelogram: both approximate; the weighted mean is 3.46 % low at M 1.6,
+    # the figure the docstring of panel_lift_slope_ackeret_tip_cone quotes
+    ({"root": 0.10, "tip": 0.10, "span": 0.1, "sweep": 0.1 * math.tan(math.radians(30))}, 1.6,
+     -0.0346, 5e-4),
 ])
-def test_supersonic_lift_against_evvard_source_solution(geometry, mach, tol):
+def test_supersonic_lift_against_evvard_source_solution(geometry, mach, error, tol):
     """Linear-theory C_L_alpha of trapezoids with supersonic edges against Evvard's
     forward-flow solution, integrated independently (reference values: forward-flow strips
     alone were 14.5 % high for the clipped delta at M 1.5)."""
     fin = _fin(**geometry)
     assert mach >= fins.supersonic_start_mach(fin)
     expected = _evvard_lift_slope(fin, mach)
-    assert float(_per_area(fin, mach)) == pytest.approx(expected, rel=tol)
+    assert float(_per_area(fin, mach)) / expected - 1.0 == pytest.approx(error, abs=tol)
+
+
+def test_near_delta_is_a_delta():
+    """A delta given by its sweep angle misses sweep = c_r in floating point, and a token
+    tip chord is no tip: within 0.1 % of the root chord both take the delta's theory."""
+    plain = _fin(root=0.2, tip=0.0, span=0.05, sweep=0.2)
+    nearly = _fin(root=0.2, tip=1e-6, span=0.05, sweep=0.2 * (1 - 2e-4))
+    for m in (1.2, 2.0):
+        assert float(_per_area(nearly, m)) == pytest.approx(float(_per_area(plain, m)), rel=1e-3)
+    assert fins.supersonic_start_mach(nearly) == pytest.approx(1.2, rel=ROUND)
 
 
 def test_delta_linear_theory_limits():

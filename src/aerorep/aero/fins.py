@@ -24,13 +24,15 @@ Two method sets (:data:`FIN_METHODS`):
       (K3 / K1) alpha^2 to C_N / alpha [1]_ [9]_, held beyond the shock
       detachment angle, where the leading edge is supersonic
       (M cos(Lambda_LE) > 1; none behind a subsonic one);
-    * a delta with an unswept trailing edge has linear theory for a subsonic
-      leading edge too (Stewart's conical solution [7]_), so its supersonic
-      theory starts at M 1.2 and its load centroid is 2/3 of the root chord;
-      a clipped delta (tip chord > 0) with a subsonic leading edge is bridged,
-      so results change in kind between a tip chord of zero and a tiny one;
+    * a delta with an unswept trailing edge (to 0.1 % of the root chord,
+      :func:`_is_plain_delta`) has linear theory for a subsonic leading edge
+      too (Stewart's conical solution [7]_), so its supersonic theory starts
+      at M 1.2 and its load centroid is 2/3 of the root chord; any other fin
+      with a subsonic leading edge is bridged, so results change in kind at
+      that 0.1 % (an 80 deg delta at M 1.2: 18 % in fin lift);
     * transonic: a cubic Hermite bridge in Mach between the two, so value and
-      first derivative are continuous at every Mach number.
+      first derivative are continuous at every Mach number, except linear
+      theory's own kink in a delta's lift at its sonic leading edge.
 
 ``"openrocket"``
     OpenRocket's classic fin model [8]_ [9]_, reproduced to match its
@@ -329,9 +331,17 @@ def supersonic_start_mach(fin: FinSet) -> float:
     return max(normal, cone)
 
 
+#: A panel is a delta for :func:`panel_lift_slope_delta_stewart` when its tip chord and the
+#: offset of its tip trailing edge from the root's are both within this fraction of the
+#: root chord: a design tolerance, so that a delta given by its sweep angle (75 deg is
+#: 2e-4 c_r off in floating point after unit conversion) or with a token tip chord is one.
+_DELTA_TOLERANCE = 1e-3
+
+
 def _is_plain_delta(fin: FinSet) -> bool:
-    """True for a delta panel (tip chord 0) whose trailing edge is unswept (tip above the root TE)."""
-    return fin.tip_chord <= 0.0 and abs(fin.sweep - fin.root_chord) <= 1e-12 * fin.root_chord
+    """True for a delta panel (tip chord ~0) whose trailing edge is unswept (tip above the root TE)."""
+    tol = _DELTA_TOLERANCE * fin.root_chord
+    return fin.tip_chord <= tol and abs(fin.sweep + fin.tip_chord - fin.root_chord) <= tol
 
 
 def panel_lift_slope_delta_stewart(fin: FinSet, mach) -> np.ndarray:
@@ -500,14 +510,19 @@ def panel_lift_slope_ackeret_tip_cone(fin: FinSet, mach) -> np.ndarray:
     starts at the tip's trailing edge. So D is exact for an unswept leading edge
     (forward flow) and for an unswept trailing edge (reversed flow, the
     clipped delta of most rocket fins); between them D is the mean of the two
-    weighted by :func:`_reverse_flow_weight`, which is continuous in the
-    planform. Checked against Evvard's source-distribution solution of the
+    weighted by :func:`_reverse_flow_weight` (D is continuous in the
+    planform). Checked against Evvard's source-distribution solution of the
     forward flow [14]_ (numerical quadrature, ``tests/unit/test_aero_fins.py``):
     exact for both unswept cases, and 3.5 % low for a 30 deg parallelogram at
     M 1.6, where forward flow alone was 6.4 % high and reversed flow alone
     13 % low. For the Arcas Robin fin (30 deg leading edge, unswept trailing
     edge) the forward-flow form used until December 2026 was 14.5 % high at
-    M 1.5 and 1.4 % at M 3.
+    M 1.5 and 1.4 % at M 3. A fin whose tip trailing edge lies ahead of the
+    root's (forward-swept trailing edge) comes out high in both directions,
+    and so does the mean: +6.0 % at M 1.70 and +3.6 % at M 2 for the
+    ``hpr_k650`` example's fin (45 deg leading edge, -11 deg trailing edge),
+    +7.5 % at M 1.28 for a 15 deg / -20 deg fin; ``sounding_rocket_m4``'s
+    (55 deg, 8 deg) is 0.9 % low at M 2.3.
 
     For a rectangular panel D = c^2 / (4 beta) and this is exactly (14.2-8),
     C_L_alpha = (4/beta)(1 - 1/(2 beta A)), valid for beta A >= 1. A delta with
@@ -605,10 +620,11 @@ def _aerorep_nonlinear_terms(fin: FinSet, m: np.ndarray):
     sweep theory, as in :func:`supersonic_start_mach`): a highly swept fin has no
     such non-linearity far above Mach 1 (a 75 deg delta up to M 3.9; its
     leading-edge vortex lift, as a subsonic fin's, is not modelled). From
-    max(M 0.8, 1 / cos(Lambda_LE)) g rises to its value at the start of the
-    supersonic theory with a smoothstep weight, and alpha_max is held at that
-    start (value continuous in Mach; the expansion itself is singular at M = 1
-    and is not used there).
+    max(M 0.8, 1 / cos(Lambda_LE)) g rises to its value at the later of the
+    start of the supersonic theory and 1.2 / cos(Lambda_LE) (the two differ
+    only for a delta, whose linear theory starts at M 1.2) with a smoothstep
+    weight, and alpha_max is held at that Mach below it (value continuous in
+    Mach; the expansion itself is singular at M = 1 and is not used there).
     """
     m_sub = max(TRANSONIC_MACH[0], 1.0 / math.cos(fin.leading_edge_sweep_angle))
     m_sup = max(supersonic_start_mach(fin),
@@ -895,7 +911,8 @@ def fin_set_normal_force(fin: FinSet, mach, alpha, reference_area: float, *,
 
     ``"aerorep"``: C_N = C_N_alpha alpha (1 + g min(|alpha|, theta_max)^2),
     g = K3/K1 of the third-order strip theory (:func:`busemann_coefficients`)
-    from :func:`supersonic_start_mach`, 0 subsonically and while the leading
+    from :func:`supersonic_start_mach` (a delta's from 1.2 / cos(Lambda_LE)),
+    0 subsonically and while the leading
     edge is subsonic (linear, no stall or vortex-lift model), faired between
     (continuous in Mach); theta_max the shock
     detachment angle (:func:`shock_detachment_angle`), beyond which the ratio
@@ -944,7 +961,8 @@ def fin_center_of_pressure(fin: FinSet, mach, *, method: str = "aerorep") -> np.
     ``"aerorep"``: the quarter chord of the MAC up to M 0.8 (Barrowman [1]_
     [2]_), the load centroid of the supersonic linear theory from
     :func:`supersonic_start_mach` (:func:`panel_center_of_pressure_ackeret_tip_cone`,
-    NACA 1307 eq. (63) for a rectangular fin), a cubic Hermite bridge
+    NACA 1307 eq. (63) for a rectangular fin; a delta's conical load: the
+    planform centroid), a cubic Hermite bridge
     between (continuous with its first derivative). ``"openrocket"``: MAC
     leading edge + :func:`center_of_pressure_fraction_openrocket` times the
     MAC. Independent of alpha and of the number of panels.

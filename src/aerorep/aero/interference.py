@@ -294,7 +294,8 @@ def _planar_factor(fin: FinSet, mach, afterbody_length: float):
     two-panel wing alone, 2 A_panel C_L_alpha,W, with aerorep's C_L_alpha,W
     (:func:`aerorep.aero.fins.panel_normal_force_slope`): from the fin's own
     supersonic start that is the linear theory the report normalises by
-    (:func:`aerorep.aero.fins.panel_lift_slope_ackeret_tip_cone`), below it the
+    (:func:`aerorep.aero.fins.panel_lift_slope_ackeret_tip_cone`, or
+    :func:`aerorep.aero.fins.panel_lift_slope_delta_stewart` for a delta), below it the
     fin's transonic bridge, so that K_B(W) times the fin lift the build-up uses
     is always the report's body load.
     """
