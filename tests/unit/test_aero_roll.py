@@ -25,6 +25,7 @@ from aerorep.aero.roll import (
     roll_forcing_cant,
     roll_interference_factor,
     roll_interference_slender_body,
+    roll_junction_cone_fraction,
     steady_roll_rate,
 )
 from aerorep.errors import InputError
@@ -286,25 +287,95 @@ def test_slender_roll_refuses_bad_input(count, tau):
 
 
 def test_roll_interference_over_mach():
-    """Slender up to M 1, 1 (independent panels) from NACA 1307's planar boundary, a cubic
-    with zero end slopes between: continuous, monotone."""
-    from aerorep.aero.interference import planar_model_start_mach
-
-    fin = fins()
-    start = planar_model_start_mach(fin)
+    """Slender up to M 1 and while the root's Mach cone holds the whole panel; faster, the
+    slender reduction on the cone's share only: F = 1 - (1 - F_slender) phi. Continuous,
+    monotone, towards 1 (independent panels) at high Mach."""
+    fin = fins()  # LE sweep 45 deg: the cone holds the panel up to beta = 1, M = sqrt(2)
     slender = roll_interference_slender_body(fin.count, fin.body_radius / fin.semispan)
     mach = np.linspace(0.0, 6.0, 601)
     f_cant, f_rate = roll_interference_factor(fin, mach)
-    low, high = mach <= 1.0, mach >= start
-    assert f_cant[low] == pytest.approx(slender[0], rel=EXACT)
-    assert f_rate[low] == pytest.approx(slender[1], rel=EXACT)
-    assert f_cant[high] == pytest.approx(1.0, rel=EXACT)
+    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
+    held = mach <= math.sqrt(2.0)
+    assert f_cant[held] == pytest.approx(slender[0], rel=EXACT)
+    assert f_rate[held] == pytest.approx(slender[1], rel=EXACT)
+    assert f_cant == pytest.approx(1.0 - (1.0 - slender[0]) * phi_cant, rel=EXACT)
+    assert f_rate == pytest.approx(1.0 - (1.0 - slender[1]) * phi_rate, rel=EXACT)
     assert np.all(np.diff(f_cant) >= 0.0) and np.all(np.diff(f_rate) >= 0.0)
-    # the cubic's steepest slope, 1.5 (1 - F) / (start - 1): no jump anywhere
-    steepest = 1.5 * (1.0 - slender[0]) / (start - 1.0) * (mach[1] - mach[0])
-    assert np.max(np.abs(np.diff(f_cant))) <= steepest * (1 + 1e-9)
+    assert np.all(f_cant[~held] > slender[0]) and f_cant[-1] < 1.0
+    # continuous: no step larger than the steepest slope of phi allows on this grid
+    assert np.max(np.abs(np.diff(f_cant))) < 0.01
     with pytest.raises(InputError):
         roll_interference_factor(fin, -0.5)
+
+
+def _cone_fraction_by_quadrature(fin, mach, power):
+    """phi by adaptive quadrature of the chord inside x >= beta y (the docstring's definition)."""
+    cr, ct, s, r = fin.root_chord, fin.tip_chord, fin.span, fin.body_radius
+    beta = math.sqrt(max(mach * mach - 1.0, 0.0))
+
+    def chord(y):
+        return cr + (ct - cr) * y / s
+
+    def inside(y):
+        x_le = fin.sweep * y / s
+        return max(0.0, x_le + chord(y) - max(x_le, beta * y))
+
+    kinks = [y for y in (cr / max(beta - (fin.sweep - cr + ct) / s, 1e-300),) if 0 < y < s]
+    num = quad(lambda y: inside(y) * (r + y) ** power, 0.0, s, points=kinks or None,
+               epsabs=0.0, epsrel=1e-12)[0]
+    den = quad(lambda y: chord(y) * (r + y) ** power, 0.0, s, epsabs=0.0, epsrel=1e-12)[0]
+    return num / den
+
+
+@pytest.mark.parametrize("mach", [0.5, 1.0, 1.3, 1.6, 2.0, 3.0, 4.5, 6.0])
+@pytest.mark.parametrize("geometry", [
+    {},                                                           # hpr_k650's swept trapezoid
+    {"root": 0.2, "tip": 0.2, "sweep": 0.0},                      # rectangle
+    {"root": 0.3, "tip": 0.0, "sweep": 0.3, "span": 0.15},        # delta, unswept trailing edge
+    {"root": 0.1, "tip": 0.15, "sweep": -0.02, "span": 0.12},     # inverse taper, fwd sweep
+])
+def test_cone_fraction_closed_form_against_quadrature(mach, geometry):
+    fin = fins(**geometry)
+    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
+    assert float(phi_cant) == pytest.approx(_cone_fraction_by_quadrature(fin, mach, 1), rel=1e-9)
+    assert float(phi_rate) == pytest.approx(_cone_fraction_by_quadrature(fin, mach, 2), rel=1e-9)
+
+
+def test_cone_fraction_rectangle_by_hand():
+    """Unswept rectangle c x s, no body, c >= beta s: the chord inside is c - beta y, so
+    phi_delta = 1 - 2 beta s / (3 c) and phi_p = 1 - 3 beta s / (4 c)."""
+    c, s, mach = 0.3, 0.1, 2.0
+    beta = math.sqrt(mach * mach - 1.0)
+    fin = fins(root=c, tip=c, sweep=0.0, span=s, radius=1e-9)
+    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
+    assert float(phi_cant) == pytest.approx(1.0 - 2.0 * beta * s / (3.0 * c), rel=1e-6)
+    assert float(phi_rate) == pytest.approx(1.0 - 3.0 * beta * s / (4.0 * c), rel=1e-6)
+
+
+def test_cone_fraction_limits():
+    """1 up to M 1 and while beta <= tan(LE sweep); falls monotonically towards 0 as the
+    cone narrows; the rate's share (weighted by xi^2) falls faster than the cant's (xi)."""
+    fin = fins()  # tan(LE sweep) = 1
+    mach = np.linspace(0.0, 6.0, 301)
+    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
+    held = np.sqrt(np.maximum(mach**2 - 1.0, 0.0)) <= 1.0
+    assert phi_cant[held] == pytest.approx(1.0, rel=EXACT)
+    assert np.all(np.diff(phi_cant) <= 0.0) and np.all(np.diff(phi_rate) <= 0.0)
+    assert np.all(phi_rate[~held] < phi_cant[~held])
+    huge = roll_junction_cone_fraction(fin, 1e4)
+    assert float(huge[0]) < 1e-3 and float(huge[1]) < 1e-3
+    assert np.shape(roll_junction_cone_fraction(fin, [[1.5, 2.0]])[0]) == (1, 2)
+
+
+@pytest.mark.parametrize("bad", [-0.1, math.nan, math.inf])
+def test_cone_fraction_refuses_bad_mach(bad):
+    with pytest.raises(InputError):
+        roll_junction_cone_fraction(fins(), bad)
+
+
+def test_cone_fraction_refuses_a_non_fin():
+    with pytest.raises(InputError):
+        roll_junction_cone_fraction("fins", 2.0)
 
 
 def test_build_up_applies_the_roll_interference_but_not_to_openrocket():

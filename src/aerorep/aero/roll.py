@@ -67,8 +67,9 @@ load is antisymmetric rather than the symmetric load of the panel's lift
 slope. :func:`roll_interference_slender_body` gives slender-body theory's
 ratio of the fin set's rolling moment (by cant, and by roll rate) to that
 of N independent panels, and :func:`roll_interference_factor` carries it
-over Mach (slender up to M 1, independent panels once the supersonic planar
-theory applies, as NACA Report 1307's K_B(W) does).
+over Mach: slender up to M 1; faster than sound only on the strips inside the
+Mach cone of the root leading edge, the only part of a panel that can feel the
+body and its neighbours (:func:`roll_junction_cone_fraction`).
 """
 
 from __future__ import annotations
@@ -392,6 +393,70 @@ def roll_interference_slender_body(count: int, tau: float) -> tuple[float, float
     return tuple(f + (1.0 - f) * weight for f in top)
 
 
+def _moment_of_linear_chord(chord: float, slope: float, extent: float, radius: float,
+                            power: int) -> float:
+    """integral_0^Y (chord - slope y) (radius + y)^n dy, in closed form (z = radius + y)."""
+    a = chord + slope * radius
+    z0, z1 = radius, radius + extent
+    return (a * (z1 ** (power + 1) - z0 ** (power + 1)) / (power + 1)
+            - slope * (z1 ** (power + 2) - z0 ** (power + 2)) / (power + 2))
+
+
+def roll_junction_cone_fraction(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]:
+    """Shares of a panel's strip rolling moments inside the Mach cone of its root leading edge.
+
+    In linear supersonic flow a point of a panel can feel the body, the other
+    panels and the panel's own root only if it lies inside the downstream Mach
+    cone of the root leading edge, where panel and body first meet (the domain
+    of dependence of the junction: nothing that the fin set disturbs lies
+    upstream of it). With x from the root leading edge and y the span from the
+    root, that is x >= beta y, beta = sqrt(M^2 - 1): the region NACA Report
+    1307's planar model uses the other way round, for the root region's
+    pressure carried onto the body (its eq. (22) and Fig. 9). Outside the cone
+    each strip carries exactly its isolated-panel load. The strip integrals of
+    the module notes weight a strip of chord c by xi = r + y for cant and by
+    xi^2 for roll rate, so the shares are
+
+        phi_delta = integral l_in xi dy / integral c xi dy,
+        phi_p     = integral l_in xi^2 dy / integral c xi^2 dy,
+
+    l_in(y) = max(0, x_te(y) - max(x_le(y), beta y)) the chord inside the cone.
+    For a trapezoid l_in is linear in y, so both are polynomials in closed form.
+
+    Parameters
+    ----------
+    fin : FinSet
+        Trapezoidal panels (root chord, tip chord, span, leading-edge offset ``sweep``,
+        body radius).
+    mach : array_like
+        Mach number [-], >= 0.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        phi_delta, phi_p [-], shaped like ``mach``: 1 up to the Mach number at which
+        the root leading edge's Mach line runs along the panel leading edge
+        (beta = tan Lambda_LE; 1 for every M <= 1), then falling towards 0 as
+        beta grows; continuous in Mach, with kinks where the Mach line crosses a
+        panel corner. Geometry only: which strips can feel the junction, not how much.
+    """
+    if not isinstance(fin, FinSet):
+        raise InputError(f"fin must be a FinSet, got {type(fin).__name__}")
+    m = _array("mach", mach)
+    if np.any(m < 0.0):
+        raise InputError(f"mach must not be negative, got {mach!r}")
+    cr, ct, s, r = fin.root_chord, fin.tip_chord, fin.span, fin.body_radius
+    t_le = fin.sweep / s
+    t_te = t_le - (cr - ct) / s  # trailing edge x_te = c_r + t_te y
+    whole = [_moment_of_linear_chord(cr, (cr - ct) / s, s, r, n) for n in (1, 2)]
+    beta = np.sqrt(np.maximum(m * m - 1.0, 0.0))
+    slope = beta - t_te  # where the cone line lies behind the LE, l_in = c_r - slope y
+    extent = np.where(slope > 0.0, np.minimum(s, cr / np.where(slope > 0.0, slope, 1.0)), s)
+    held = beta <= t_le  # the cone holds the whole panel
+    return tuple(np.where(held, 1.0, _moment_of_linear_chord(cr, slope, extent, r, n) / w)
+                 for n, w in zip((1, 2), whole))
+
+
 def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]:
     """(F_delta, F_p) over Mach: the fin set's rolling moments over N independent panels.
 
@@ -402,12 +467,22 @@ def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]
       tends to 1 (lifting-line strips), so for panels of A = 2 s_e^2 / A_panel
       above about 3 it over-reduces C_l_delta and C_l_p alike (their ratio,
       the steady roll rate, stays within 2 % of the strips' for four fins);
-    * M >= :func:`aerorep.aero.interference.planar_model_start_mach`: 1,
-      independent panels. There a panel's linear supersonic field reaches
-      the body only near its root (NACA 1307 eq. (22)), and the strip
-      integrals with the supersonic panel slope stand as they are;
-    * between: a cubic with zero slope at both ends (value and slope
-      continuous in Mach).
+    * faster than sound: the slender-body reduction on the strips inside the
+      Mach cone of the root leading edge and none outside it,
+
+          F = 1 - (1 - F_slender) phi,
+
+      phi the cone's share of the strip moment, :func:`roll_junction_cone_fraction`.
+      Outside the cone a strip cannot feel the body or the other panels (linear
+      theory's domain of dependence), so there the strips are exact; inside it
+      aerorep takes the slender-body ratio, its approximation (no supersonic
+      theory of a cruciform's interference in roll is implemented). F is
+      F_slender while the cone holds the whole panel (beta <= tan Lambda_LE),
+      continuous in Mach, and tends to 1 (independent panels) as the cone
+      narrows. Against the Arcas Robin cant runs (TN D-4013/4014, validation
+      cases arcas-robin-*-cant) the measured C_l over the independent strips is
+      0.49-0.50, 0.67, 0.81-0.84, 0.87-0.89 and 0.92 at Mach 1.2, 1.5, 1.8, 2.3
+      and 2.96, and this F 0.60, 0.69, 0.76, 0.84 and 0.89: nothing was fitted.
 
     Parameters
     ----------
@@ -419,22 +494,18 @@ def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]
     -------
     tuple of numpy.ndarray
         F_delta and F_p [-], shaped like ``mach``, for :func:`roll_forcing_cant`
-        and :func:`roll_damping`. Not measured supersonically beyond the
-        Arcas Robin's cant runs (the validation case arcas-robin-*-cant).
+        and :func:`roll_damping`. Roll damping is not measured here; its factor
+        rests on the same argument with the xi^2 weighting of the rate's strips.
     """
-    from aerorep.aero import interference
-
     if not isinstance(fin, FinSet):
         raise InputError(f"fin must be a FinSet, got {type(fin).__name__}")
     m = _array("mach", mach)
     if np.any(m < 0.0):
         raise InputError(f"mach must not be negative, got {mach!r}")
     f_cant, f_rate = roll_interference_slender_body(fin.count, fin.body_radius / fin.semispan)
-    start = interference.planar_model_start_mach(fin)
-    x = np.clip((m - 1.0) / (start - 1.0), 0.0, 1.0)
-    weight = x * x * (3.0 - 2.0 * x)
-    return (np.asarray(f_cant + (1.0 - f_cant) * weight),
-            np.asarray(f_rate + (1.0 - f_rate) * weight))
+    phi_cant, phi_rate = roll_junction_cone_fraction(fin, m)
+    return (np.asarray(1.0 - (1.0 - f_cant) * phi_cant),
+            np.asarray(1.0 - (1.0 - f_rate) * phi_rate))
 
 
 # -- linear rolling ----------------------------------------------------------------------------

@@ -661,7 +661,9 @@ def roll_section(results: Results, key: str = "roll", start: str = "p = 0 at rai
               "strip theory on the fin panels (Barrowman) times slender-body theory's "
               "interference in roll up to Mach 1 (Adams & Dugan, NACA Report 1088: the body, "
               "the neighbouring panels, the antisymmetric load of a rolling fin set), "
-              "independent panels from NACA Report 1307's supersonic planar boundary")
+              "kept faster than sound only on the strips inside the Mach cone of each "
+              "root leading edge, the part of a panel that can feel the body and its "
+              "neighbours")
     items: list = [Row("Fin cant", ", ".join(f"{c:.3g}°" for c in cants) or "no fins",
                        note="linear rolling (14.3.3) with the roll inertia: I_xx dp/dt = q̄ S d "
                             f"(C_lδ δ + C_lp p d/(2V)) from {start}, which follows "

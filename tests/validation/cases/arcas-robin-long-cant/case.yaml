@@ -44,8 +44,9 @@ comparisons:
     quantity: Cl
     description: >-
       C_l as above at Mach 1.5, 1.8, 2.3, 3.96, 4.63 (NASA TN D-4014, as digitised by MAPLEAF):
-      aerorep takes the panels as independent from NACA 1307's planar boundary (Mach 1.44
-      for these fins); the readings show interference up to about Mach 3 (known gap).
+      aerorep keeps slender-body theory's interference on the strips inside the Mach cone
+      of the root leading edge and none outside it (aerorep.aero.roll.roll_junction_cone_fraction),
+      so the interference fades with Mach as the readings show up to about Mach 3.
     reference:
       format: csv
       file: StaticStabilityLongClCant.csv
