@@ -439,6 +439,7 @@ def _cmd_fly(args) -> int:
         data = {k: _json_number(v) for k, v in stacked.summary().items()}
         if args.csv is not None:
             stacked.flight.to_csv(args.csv)
+        _print_flight_warnings(args.vehicle, getattr(stacked.flight, "warnings", ()))
         print(json.dumps(data, indent=1) if args.format == "json" else _text(data))
         return EXIT_OK
     from aerorep.results import compute_results
@@ -452,8 +453,16 @@ def _cmd_fly(args) -> int:
     data = flight_summary(results)
     if args.csv is not None:
         results.flight.to_csv(args.csv)
+    _print_flight_warnings(args.vehicle, results.flight.warnings)
     print(json.dumps(data, indent=1) if args.format == "json" else _text(data))
     return EXIT_OK
+
+
+def _print_flight_warnings(vehicle_path, warnings) -> None:
+    """The flight's warnings (tables left, a drag table flown past its end) on stderr, as
+    the report's section 'Flight' lists them: stdout stays the summary alone."""
+    for warning in dict.fromkeys(warnings):
+        print(f"aerorep: {Path(vehicle_path).name}: warning: {warning}", file=sys.stderr)
 
 
 def _json_number(value):
@@ -726,10 +735,20 @@ def _internal_error(args, exc: BaseException) -> int:
 def _argument_os_error(args, exc: OSError) -> str | None:
     """The message for an OSError caused by a path or address given on the command line,
     None for any other."""
-    given = [str(v) for v in vars(args).values()
-             if isinstance(v, Path) or (isinstance(v, str) and os.sep in v)]
+    import errno
+
     names = [str(n) for n in (exc.filename, getattr(exc, "filename2", None)) if n]
     what = exc.strerror or str(exc)
+    scheduler = getattr(args, "scheduler", None)
+    if scheduler and scheduler != "local" and not names and scheduler in str(exc):
+        return f"{what} (expected a reachable Dask scheduler address for --scheduler)"
+    given = [str(v) for v in vars(args).values()
+             if (isinstance(v, Path) or (isinstance(v, str) and os.sep in v))
+             and str(v) != scheduler]
+    if exc.errno in (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC), errno.EROFS):
+        # the machine, not the input: a full disk or a read-only file system
+        where = f"{names[0]}: " if names else ""
+        return f"{where}{what} while writing the outputs (expected room to write them)"
     if not names:  # pandas names the folder in its text only
         for arg in given:
             parent = str(Path(arg).parent)
@@ -738,12 +757,13 @@ def _argument_os_error(args, exc: OSError) -> str | None:
     for name in names:
         for arg in given:
             resolved = str(Path(arg).expanduser().resolve())
+            sibling = Path(name).parent.resolve() == Path(resolved).parent and \
+                Path(name).name.startswith("." + Path(arg).name)  # its temporary file
             if name in (arg, resolved) or name.startswith(resolved + os.sep) or \
-                    name.startswith(arg.rstrip(os.sep) + os.sep) or \
+                    name.startswith(arg.rstrip(os.sep) + os.sep) or sibling or \
                     resolved.startswith(str(Path(name).resolve()) + os.sep):
                 return (f"{name}: {what} (expected a path given on the command line that "
                         "can be written)")
-    scheduler = getattr(args, "scheduler", None)
     if scheduler and scheduler != "local" and not names:
         return f"{what} (expected a reachable Dask scheduler address for --scheduler)"
     return None

@@ -184,8 +184,11 @@ def test_build_no_pdf_writes_html_and_json_only(tmp_path):
     (("fly", str(GOOD), "--csv", str(VEHICLES)), "Is a directory"),
     (("study", "drag-loss", str(GOOD), "--psi0", "1.5:10:100000000"),
      "--psi0: count must be from 1 to 2000"),
-], ids=["csv-in-a-missing-folder", "csv-onto-a-folder", "range-too-long"])
+    (("fly", str(GOOD), "--csv", "/dev/full"), "No space left on device while writing"),
+], ids=["csv-in-a-missing-folder", "csv-onto-a-folder", "range-too-long", "full-disk"])
 def test_bad_paths_and_sizes_exit_2(args, words):
+    if "/dev/full" in args and not Path("/dev/full").exists():
+        pytest.skip("no /dev/full on this system")
     result = run(*args)
     assert result.returncode == 2, result.stderr
     assert "internal error" not in result.stderr
@@ -399,3 +402,23 @@ def test_a_key_that_is_not_a_name_is_named_with_its_line(tmp_path):
     result = run("check", str(path))
     assert result.returncode == 2
     assert f"{path}:{len(text.splitlines())}: has a key 42 that is not a name" in result.stderr
+
+
+def test_a_flight_past_the_end_of_its_drag_table_warns(tmp_path):
+    """A drag table that stops short of the flight's Mach number is held at its last C_D:
+    aerorep fly says so on stderr (and the report's section 'Flight' lists it)."""
+    (tmp_path / "cd.csv").write_text("mach,cd\n0.0,0.5\n0.1,0.5\n", encoding="utf-8")
+    vehicle = tmp_path / "v.yaml"
+    vehicle.write_text(good_text().replace("launch:", "drag: {table: cd.csv}\nlaunch:", 1),
+                       encoding="utf-8")
+    result = run("fly", str(vehicle))
+    assert result.returncode == 0, result.stderr
+    assert "warning: Mach" in result.stderr
+    assert "exceeds the vehicle file's drag table (to Mach 0.1)" in result.stderr
+    json.loads(result.stdout)  # stdout stays the summary alone
+
+
+def test_a_sweep_value_that_is_not_finite_is_refused_by_name():
+    result = run("sweep", "-q", "--vary", "fins[0].span=nan:0.06:2", str(GOOD))
+    assert result.returncode == 2, result.stderr
+    assert "fins[0].span: must be finite, got 'nan'" in result.stderr

@@ -433,6 +433,25 @@ def test_drag_table_with_falling_mach_names_the_table_and_line(write_vehicle, tm
     assert "does not rise" in message
 
 
+@pytest.mark.parametrize("text, line, bad", [
+    ("mach,cd\n0.1,abc\n0.5,0.5\n", 2, "'abc'"),    # the first data row: not a header
+    ("0.1,abc\n0.5,0.5\n", 1, "'abc'"),               # no header at all
+    ("mach,cd\nMach,CD\n0.1,0.5\n", 2, "'Mach'"),    # one header line only
+    ("mach,cd\n0.1,0.5\n0.5,x0.6\n", 3, "'x0.6'"),
+])
+def test_drag_table_with_a_word_among_the_numbers_names_it_and_its_line(
+        write_vehicle, tmp_path, text, line, bad):
+    """A field that is not a number is an error naming it and its line (a first data row
+    with one used to be skipped as a header, leaving 'fewer than two points')."""
+    (tmp_path / "cd.csv").write_text(text, encoding="utf-8")
+    path = write_vehicle(modified(BASE, {("drag",): {"table": "cd.csv"}}))
+    with pytest.raises(InputError) as info:
+        load_vehicle(path)
+    message = str(info.value)
+    assert message.startswith(f"{tmp_path / 'cd.csv'}:{line}: "), message
+    assert f"{bad} is not a number" in message and "expected two numbers" in message
+
+
 def test_drag_table_good(write_vehicle, tmp_path):
     (tmp_path / "cd.csv").write_text("mach, cd\n0.0, 0.45\n0.8, 0.50\n1.2, 0.60\n",
                                      encoding="utf-8")

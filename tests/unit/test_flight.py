@@ -157,6 +157,49 @@ def test_a_vehicle_too_heavy_to_lift_off_ends_on_the_rail(m4):
     assert res.frame["u"].max() == 0.0
 
 
+def test_a_vehicle_with_its_fins_on_the_nose_tumbles_and_the_flight_ends_there():
+    """The model rocket with its fins moved onto the nose cone is unstable nose first and
+    stable tail first: it turns round in flight. The flight ends at the first passage of the
+    angle of attack through 90 deg (status "tumbled", event "tumble"), not flown on at
+    alpha = 180 deg, where the held end values of the table flip sign every step (that
+    flight ran for over ten minutes without getting past 3 s)."""
+    from aerorep.flight import events as ev
+
+    vehicle = load_vehicle(ROOT / "vehicles" / "model_rocket.yaml")
+    fins = dataclasses.replace(vehicle.fins[0], leading_edge=0.010,
+                               body_radius=vehicle.body.radius_at(0.035))
+    forward = dataclasses.replace(vehicle, fins=(fins,))
+    table = build_coefficients(forward, np.linspace(0.0, 0.5, 11),
+                               np.radians(np.arange(0.0, 31.0, 5.0)))
+    res = fly(forward, table, FIT)
+    assert res.status == "tumbled"
+    tumble = res.events["tumble"]
+    assert tumble["time_s"] == pytest.approx(float(res.frame["time"].iloc[-1]))
+    assert abs(tumble["alpha_deg"]) == pytest.approx(90.0, abs=1.0)
+    assert tumble["airspeed_m_s"] > ev.TUMBLE_MIN_AIRSPEED
+    assert "apogee" not in res.events
+    # the stock model rocket flies to apogee with the same event armed
+    assert fly(vehicle, build_coefficients(vehicle, np.linspace(0.0, 0.5, 11),
+                                           np.radians(np.arange(0.0, 31.0, 5.0))),
+               FIT).status == "apogee"
+
+
+def test_tumble_event_fires_on_the_body_axis_air_speed_above_the_threshold():
+    from aerorep.flight import events as ev
+
+    event = ev.tumble_event(lambda z: 3.0)  # 3 m/s wind along +x
+    theta = math.radians(90.0)  # body axis vertical: the wind is broadside
+    # flying up at 20 m/s: u_a = 20 (the wind has no axial part)
+    assert event(0.0, [0, 100, 20.0, 0.0, theta, 0]) == pytest.approx(20.0)
+    # tail first at 20 m/s: negative
+    assert event(0.0, [0, 100, -20.0, 0.0, theta, 0]) == pytest.approx(-20.0)
+    # at a tail slide of 2 m/s (air speed sqrt(2^2 + 3^2) < 5 m/s): held positive
+    assert event(0.0, [0, 100, -2.0, 0.0, theta, 0]) == 1.0
+    # body axis horizontal into a 3 m/s head wind... u_a = u - W cos(theta)
+    assert event(0.0, [0, 100, 10.0, 0.0, 0.0, 0]) == pytest.approx(7.0)
+    assert event.terminal and event.direction == -1.0
+
+
 def test_a_vehicle_that_moves_but_stops_on_the_rail(m4):
     """Thrust above the weight for a moment, too short to reach the rail's end."""
     vehicle, table = m4

@@ -190,7 +190,8 @@ class FlightResult:
         ``pitch_kick`` when one was applied.
     status : str
         ``"apogee"``, ``"never_left_rail"``, ``"ground"`` (came down before
-        apogee) or ``"max_time"``.
+        apogee), ``"tumbled"`` (the angle of attack passed 90 deg in flight,
+        :func:`aerorep.flight.events.tumble_event`; event ``tumble``) or ``"max_time"``.
     warnings : tuple of str
         Tables left (Mach or alpha beyond the coefficient table, altitude
         beyond the atmosphere table) and similar.
@@ -595,7 +596,7 @@ def fly_prepared(pf: PreparedFlight, *, wind: bool = True,
         status = "max_time"
         # --- 2. powered flight, 3. coast ------------------------------------------------
         free_rhs = _rhs_factory(pf, wind_table, rail=False)
-        stops = [ev.apogee_event(), ev.ground_event()]
+        stops = [ev.apogee_event(), ev.ground_event(), ev.tumble_event(wind_table.at)]
         bounds = sorted({b for b in (0.0, t_b, t_max) if t < b < t_max} | {t_max})
         if kick is not None and kick[0] < t_max:
             kick = (max(kick[0], t), kick[1])
@@ -611,6 +612,10 @@ def fly_prepared(pf: PreparedFlight, *, wind: bool = True,
                     break
                 if sol.t_events[1].size:
                     status = "ground"
+                    break
+                if sol.t_events[2].size:
+                    found["tumble"] = t
+                    status = "tumbled"
                     break
             if kick is not None and t == kick[0] and "pitch_kick" not in found:
                 y[5] += kick[1]
@@ -750,6 +755,12 @@ def _sample(pf, wind, segments, found, output_step):
         if free["mach"].max() > pf.aero.mach_max + 1e-9:
             warnings.append(f"Mach {free['mach'].max():.4g} exceeds the coefficient table "
                             f"(to {pf.aero.mach_max:.3g}): its end values were used")
+        for law in _drag_tables(pf.cd0):
+            top = float(law.mach[-1])
+            if free["mach"].max() > top + 1e-9:
+                warnings.append(f"Mach {free['mach'].max():.4g} exceeds the vehicle file's "
+                                f"drag table (to Mach {top:.3g}): its last C_D, "
+                                f"{float(law.cd[-1]):.3g}, was held beyond it")
         if np.abs(free["alpha"]).max() > pf.aero.alpha_max + 1e-9:
             warnings.append(f"alpha {np.degrees(np.abs(free['alpha']).max()):.3g} deg exceeds "
                             f"the coefficient table (to {np.degrees(pf.aero.alpha_max):.3g} "
@@ -758,6 +769,17 @@ def _sample(pf, wind, segments, found, output_step):
     if top > 150_000.0:
         warnings.append(f"altitude {top:.6g} m exceeds the atmosphere table (150 km)")
     return frame, warnings
+
+
+def _drag_tables(cd0) -> list:
+    """The Mach tables among a :class:`~aerorep.flight.model.DragFromOverride`'s laws
+    (power off, then power on if it is another table), for the range warning."""
+    laws = [getattr(cd0, "power_off", None), getattr(cd0, "power_on", None)]
+    out = []
+    for law in laws:
+        if getattr(law, "kind", None) == "table" and all(law is not o for o in out):
+            out.append(law)
+    return out
 
 
 def _event_row(row) -> dict:
@@ -802,7 +824,8 @@ def _events(pf, wind, segments, frame, found) -> dict:
     """The event rows: each event's time is one of the frame's samples."""
     times = frame["time"].to_numpy()
     out = {}
-    for name in ("rail_exit", "burnout", "max_q", "max_mach", "pitch_kick", "apogee"):
+    for name in ("rail_exit", "burnout", "max_q", "max_mach", "pitch_kick", "apogee",
+                 "tumble"):
         if name in found:
             i = int(np.argmin(np.abs(times - found[name])))
             out[name] = _event_row(frame.iloc[i])  # at a kick: the state after it

@@ -10,10 +10,20 @@ import numpy as np
 from aerorep.errors import InputError
 from aerorep.io.yaml_source import MAX_FILE_BYTES
 
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
 def read_drag_table(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Read a drag table: two columns Mach, C_D, comma or white-space separated.
 
-    A header line of text is skipped; ``#`` starts a comment. Mach must rise
+    One header line of text (its first field not a number) is skipped; ``#``
+    starts a comment; any other field that is not a number is an error naming it. Mach must rise
     strictly from >= 0 and C_D be positive and finite.
     """
     path = Path(path)
@@ -29,6 +39,7 @@ def read_drag_table(path: Path) -> tuple[np.ndarray, np.ndarray]:
         raise InputError(f"cannot read the drag table ({exc.strerror or exc})", file=path,
                          expected="a Mach, CD table file") from None
     rows = []
+    header = False
     for number, line in enumerate(text.splitlines(), start=1):
         line = line.split("#", 1)[0].strip()
         if not line:
@@ -37,10 +48,12 @@ def read_drag_table(path: Path) -> tuple[np.ndarray, np.ndarray]:
         try:
             values = [float(f) for f in fields]
         except ValueError:
-            if not rows:
-                continue  # a header line
-            raise InputError(f"line is not two numbers: {line[:60]!r}", file=path, line=number,
-                             expected="Mach, CD") from None
+            if not rows and not header and not _is_number(fields[0]):
+                header = True
+                continue  # a header line: it does not start with a number
+            bad = next(f for f in fields if not _is_number(f))
+            raise InputError(f"{bad[:30]!r} is not a number (line {line[:60]!r})", file=path,
+                             line=number, expected="two numbers, Mach and CD") from None
         if len(values) < 2:
             raise InputError("line has fewer than two numbers", file=path, line=number,
                              expected="Mach, CD")

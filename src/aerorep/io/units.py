@@ -152,6 +152,8 @@ def _parse_string(text: str, kind: str, where: dict) -> float:
     if not isinstance(quantity, ureg.Quantity):  # a bare number in a string
         return _float(quantity, example, where)
     units = {str(name) for name, _power in quantity.unit_items()}
+    if not units:  # a bare number pint read ("nan", "inf", "2*3"): SI, like a bare number
+        return _float(quantity.magnitude, example, where)
     if kind == "angle":
         if quantity.dimensionless and (units <= _ANGLE_UNITS):
             return _float(quantity.to("radian").magnitude, example, where)

@@ -19,7 +19,8 @@ from aerorep.review import stability_window_end
 from aerorep.validation import status as validation_status
 
 EVENT_LABELS = {"rail_exit": "rail exit", "burnout": "burnout", "max_q": "max dynamic pressure",
-                "max_mach": "max Mach", "apogee": "apogee"}
+                "max_mach": "max Mach", "apogee": "apogee",
+                "tumble": "tumbles (angle of attack past 90°): flight ends"}
 
 
 def _nan_to_none(value):
