@@ -10,6 +10,11 @@ def test_fmt_significant_figures_and_powers_of_ten():
     assert fmt(2417.744, 5) == "2417.7"
     assert fmt(4.89e-6, 3) == "4.89×10⁻⁶"
     assert fmt(2.97e6, 3) == "2.97×10⁶"
+    # up to a million: plain digits to the significant figures, not 1.0371×10⁵
+    assert fmt(103710.4, 5) == "103710"
+    assert fmt(101325.0, 4) == "101300"
+    assert fmt(99999.6, 4) == "100000"
+    assert fmt(-64000.2, 3) == "-64000"
     assert fmt(None) == "—"
     assert fmt(float("nan")) == "not finite"
 

@@ -137,7 +137,8 @@ def validation_status_table() -> Table | None:
     if not STATUS_FILE.is_file():
         return None
     data = json.loads(STATUS_FILE.read_text(encoding="utf-8"))
-    rows = tuple((r["case"], r["comparison"], r["status"]) + _worst_and_ratio(r.get("worst"))
+    rows = tuple((_breakable(r["case"]), _breakable(r["comparison"]), r["status"])
+                 + _worst_and_ratio(r.get("worst"))
                  + (r.get("note", ""),) for r in data["comparisons"])
     return Table(f"Validation status of the methods ({data['generated_by']}; known gaps are "
                  "comparisons that do not yet meet their allowance, with the numbers; a pass "
@@ -147,6 +148,12 @@ def validation_status_table() -> Table | None:
                  "measurement)",
                  ("case", "comparison", "status", "largest error", "error / allowance",
                   "note"), rows)
+
+
+def _breakable(name: str) -> str:
+    """An identifier with a zero-width space after each "_" and "-": a narrow column breaks
+    it there ("cl_subsonic_/transonic"), not inside a word ("transoni/c")."""
+    return name.replace("_", "_\u200b").replace("-", "-\u200b")
 
 
 def _worst_and_ratio(text: str | None) -> tuple[str, str]:

@@ -261,9 +261,10 @@ def _context(results: Results, *, timestamp: datetime | None = None,
             f"{fmt(summary['average_thrust_to_weight'], 3)} / "
             f"{fmt(summary['max_thrust_to_weight'], 3)}", "", "over the lift-off weight"
             + ("" if stack is None else f", {first_motor}")),
-        Row("Static margin at the design Mach, lift-off / burnout cg",
+        Row("Static margin at the design Mach with the lift-off / burnout cg (bounds)",
             f"{fmt(margins['design'][0], 3)} / {fmt(margins['design'][1], 3)}", "calibres",
-            f"bounds: each cg at M {fmt(design_mach, 3)}, whether or not it flies there; "
+            f"each cg placed at M {fmt(design_mach, 3)}, whether or not it flies there "
+            f"(the margin flown is 'Static margin in flight' below); "
             f"lowest {fmt(min(margins['min']), 3)} over Mach {fmt(table_mach[0], 2)} to "
             f"{fmt(table_mach[1], 2)}" + ("" if stack is None else
                                           f"; configuration 1, {first_flies}")),
@@ -479,6 +480,8 @@ def _automatic_checks(summary: dict) -> Table:
                       "apogee (section 'Static stability'), "
                       + ("against 0" if required is None else
                          f"against the required minimum {fmt(floor, 3)} calibres")
+                      + ("" if required is None else
+                         "; WARN between 0 and that minimum")
                       + "; FAIL at 0 or less: with that error the vehicle may be unstable")))
     crossings = summary.get("roll_resonance")
     if crossings is None and summary.get("configurations"):
@@ -503,7 +506,10 @@ def _automatic_checks(summary: dict) -> Table:
     status = summary.get("flight_status")
     if status is not None:
         rows.append(("Flight", {"apogee": "leaves the rail and reaches apogee",
-                                "never_left_rail": "NEVER LEAVES THE RAIL"}.get(status, status),
+                                "never_left_rail": "NEVER LEAVES THE RAIL",
+                                "tumbled": "TUMBLES: the angle of attack passes 90° in flight "
+                                           "and the flight is not followed further"}.get(
+                                               status, status),
                      "PASS" if status == "apogee" else "FAIL", "section 'Flight'"))
     return Table("Checks aerorep makes on every vehicle", ("check", "result", "status", "note"),
                  tuple(rows) or (("(no flight)", "—", "—", ""),))
@@ -661,7 +667,7 @@ def _thrust_figure(vehicle: Vehicle) -> FigureData:
     fig = figures.thrust_curve(t, motor.thrust_at(t), motor.average_thrust,
                                motor.designation or "thrust")
     return FigureData("thrust", f"Thrust curve of the {motor.designation or 'motor'}: "
-                      f"{motor.total_impulse:.5g} N s in {motor.burn_time:.3g} s.",
+                      f"{fmt(motor.total_impulse, 5)} N s in {fmt(motor.burn_time, 3)} s.",
                       figures.to_svg(fig))
 
 

@@ -55,6 +55,9 @@ def fmt(value: float | None, digits: int = 4, *, zero_below: float = 0.0) -> str
     if value == 0 or abs(value) < zero_below:
         return "0"
     text = f"{value:.{digits}g}"
+    if "e" in text and 0 <= int(text.split("e")[1]) < 6:
+        # up to a million: plain digits, rounded to the significant figures
+        return f"{round(value, digits - 1 - int(text.split('e')[1])):.0f}"
     if "e" in text:
         mantissa, exponent = text.split("e")
         return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}"

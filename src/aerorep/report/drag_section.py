@@ -146,13 +146,20 @@ def drag_loss_section(results: Results) -> list:
         "psi0 for a grid of drag parameters K [m²/MN] (the chapter's Fig. 14.8 for this "
         f"vehicle: {study.scaling}); {study.atmosphere}, {study.gravity.replace('_', '-')} "
         "gravity.", figures.to_svg(fig)))
+    from aerorep.studies.drag_loss import OPTIMUM_SEARCH_PSI0
+
     header = ("K [m²/MN]", "optimum psi0", "altitude at optimum [km]", "impulsive shot [km]")
     table_rows = []
+    top = OPTIMUM_SEARCH_PSI0[1]
     for k, opt, alt, imp in zip(data["K_m2_per_MN"], data["optimum_psi0"],
                                 data["optimum_altitude_m"], data["impulsive_shot_altitude_m"]):
+        known = alt is not None and math.isfinite(alt)
+        # no interior optimum: the altitude still rises at the top of the search, below
+        # the impulsive shot it tends to
+        at = ("—" if not known else fmt(alt / 1e3, 4) if opt is not None
+              else f"{fmt(alt / 1e3, 4)} at psi0 {fmt(top, 3)}, the search's top")
         table_rows.append((fmt(k, 3), "impulsive (no interior optimum)" if opt is None
-                           else fmt(opt, 3), "—" if alt is None or not math.isfinite(alt)
-                           else fmt(alt / 1e3, 4), fmt(imp / 1e3, 4)))
+                           else fmt(opt, 3), at, fmt(imp / 1e3, 4)))
     items.append(Table("Best constant thrust-to-weight for each K, and the impulsive shot "
                        "(all Δv at lift-off, then a coast with drag)", header, tuple(table_rows)))
     items.extend(_k_psi_map(own))

@@ -439,10 +439,11 @@ def thrust_curve(time, thrust, average_thrust: float, label: str) -> Figure:
                label=f"average {average_thrust:.4g} N")
     ax.set_xlabel("time from ignition [s]")
     ax.set_ylabel("thrust [N]")
-    ax.set_ylim(bottom=0)
+    # headroom above the curve for the legend (a flat thrust would run under it)
+    ax.set_ylim(0.0, 1.3 * max(float(np.max(thrust)), average_thrust))
     # a little room left of ignition, so that an ignition spike does not hide in the axis
     ax.set_xlim(left=-0.02 * float(np.max(time)))
-    ax.legend(loc="upper right", fontsize=7.5)
+    ax.legend(loc="upper right", fontsize=7.5, ncol=2)
     return fig
 
 
@@ -476,6 +477,9 @@ def side_by_side(x, panels, xlabel: str, height: float = 3.4) -> Figure:
     (label, y) and hlines a list of (label, value) drawn as dashed lines.
     """
     fig = _figure(height)
+    # room between the panels beyond their measured decorations: the PDF sets the SVG's text
+    # with its own font metrics, and a y label could touch the panel on its left
+    fig.get_layout_engine().set(wspace=0.1)
     axes = np.atleast_1d(fig.subplots(1, len(panels)))
     for ax, (ylabel, curves, hlines) in zip(axes, panels):
         for k, (label, y) in enumerate(curves):

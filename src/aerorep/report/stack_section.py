@@ -84,7 +84,9 @@ def stack_section(stack_results) -> list:
                      fmt(c.static_margin["min"], 3), fmt(c.static_margin["max"], 3),
                      "—" if c.stability is None else fmt(c.stability.minimum_damping_ratio(), 3)))
     items.append(Table(
-        "Configurations that fly, in order (configuration k: stages 1..k on stage k's motor). "
+        "Configurations that fly, in flight order: # 1 is the whole stack on the bottom "
+        "stage's motor, the last is stage 1 (the upper stage) alone; each carries stage 1 "
+        "down to the stage whose motor it burns, and stages keep their numbers. "
         "Margin at the start of its flight (rail exit or separation), minimum and maximum; "
         "lowest damping ratio (14.3-8)",
         ("#", "configuration", "length [m]", "mass at ignition [kg]", "motor",
