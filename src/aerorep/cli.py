@@ -163,7 +163,9 @@ def _cmd_coefficients(args) -> int:
         from aerorep.errors import InputError
 
         raise InputError(f"is {args.cg:g} m, outside the vehicle (0 to {vehicle.length:.6g} m "
-                         "from the nose tip)", key="--cg")
+                         "from the nose tip)", key="--cg",
+                         expected="a position from the nose tip inside the body, e.g. "
+                                  f"{0.5 * vehicle.length:.3g} or '{500 * vehicle.length:.0f} mm'")
     _table, frame = coefficient_frame(vehicle, mach, alpha, x_ref=args.cg, method_set=method,
                                       power_on=args.power_on)
     # keep the rows the user asked for (0 deg is always computed, for the slopes)
@@ -364,6 +366,17 @@ def _cmd_import(args) -> int:
     return EXIT_OK
 
 
+def _length_argument(text: str) -> float:
+    """argparse type of a length option: a number of metres or a quantity with a unit."""
+    from aerorep.errors import InputError
+    from aerorep.io.units import to_si
+
+    try:
+        return to_si(text, "length")
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _cmd_study(args) -> int:
     from aerorep.results import zero_lift_drag_function
     from aerorep.studies.drag_loss import parse_range, vehicle_drag_loss_study
@@ -385,13 +398,30 @@ def _cmd_study(args) -> int:
     if args.format == "json":
         print(json.dumps(data, indent=1))
     else:
-        print(f"{vehicle.name}: culmination altitude [km] of a vertical ascent, constant thrust")
-        print("K [m2/MN]  optimum psi0  impulsive shot [km]")
-        for kk, opt, imp in zip(data["K_m2_per_MN"], data["optimum_psi0"],
-                                data["impulsive_shot_altitude_m"]):
-            opt_text = "—" if opt is None else f"{opt:.3g}"
-            print(f"{kk:9.3g}  {opt_text:>12}  {imp / 1e3:19.4g}")
+        print(_drag_loss_text(vehicle.name, data))
     return EXIT_OK
+
+
+def _drag_loss_text(name: str, data: dict) -> str:
+    """The drag-loss study as text: the grid (a row per psi0, a column per K), then the
+    best constant thrust and the impulsive shot of each K."""
+    ks = data["K_m2_per_MN"]
+    lines = [f"{name}: culmination altitude [km] of a vertical ascent, constant thrust",
+             "psi0 \\ K [m2/MN]" + "".join(f"{k:>10.4g}" for k in ks)]
+    for j, p in enumerate(data["psi0"]):
+        cells = "".join(f"{row[j] / 1e3:>10.4g}" if row[j] is not None else f"{'—':>10}"
+                        for row in data["culmination_altitude_m"])
+        lines.append(f"{p:>16.4g}" + cells)
+    lines += ["", "K [m2/MN]  optimum psi0  altitude there [km]  impulsive shot [km]"]
+    for k, opt, alt, imp in zip(ks, data["optimum_psi0"], data["optimum_altitude_m"],
+                                data["impulsive_shot_altitude_m"]):
+        opt_text = "—" if opt is None else f"{opt:.3g}"
+        alt_text = "—" if opt is None or alt is None else f"{alt / 1e3:.4g}"
+        lines.append(f"{k:9.3g}  {opt_text:>12}  {alt_text:>19}  {imp / 1e3:19.4g}")
+    if any(opt is None for opt in data["optimum_psi0"]):
+        lines.append("—: no optimum inside the searched psi0 (the altitude still rises at its "
+                     "top): the impulsive shot is the limit")
+    return "\n".join(lines)
 
 
 #: Most points of a drag-loss study's psi0 x K grid (about 0.2 ms each).
@@ -588,8 +618,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mach", default="0.3,0.8,1.2,2.0", help="comma-separated Mach numbers, 0 to 6")
     p.add_argument("--alpha", default="0",
                    help="comma-separated angles of attack [deg], e.g. -4,0,4")
-    p.add_argument("--cg", type=float, default=None,
-                   help="moment reference point [m from the nose tip]; default the lift-off cg")
+    p.add_argument("--cg", type=_length_argument, default=None,
+                   help="moment reference point from the nose tip: metres, or a length with "
+                        "its unit ('1250 mm', '49 in'); default the lift-off cg")
     p.add_argument("--openrocket-compatible", action="store_true",
                    help="OpenRocket's fin formula, interference factor and body lift")
     p.add_argument("--power-on", action="store_true",

@@ -77,6 +77,19 @@ def test_cg_moves_the_moment_not_the_force():
     assert b["Cm_alpha"] > a["Cm_alpha"]
 
 
+def test_cg_takes_a_length_with_its_unit():
+    metres = json.loads(run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5",
+                            "--cg", "1.25").stdout)[0]
+    millimetres = json.loads(run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5",
+                                 "--cg", "1250 mm").stdout)[0]
+    assert millimetres["Cm_alpha"] == pytest.approx(metres["Cm_alpha"], rel=1e-12)
+    done = run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5", "--cg", "5 kg")
+    assert done.returncode == 2 and "--cg: '5 kg' is not a length" in done.stderr
+    done = run("coefficients", "vehicles/hpr_k650.yaml", "--mach", "0.5", "--cg", "9")
+    assert done.returncode == 2
+    assert "outside the vehicle" in done.stderr and "expected a position" in done.stderr
+
+
 @pytest.mark.parametrize("args", [("--mach", "fast"), ("--mach", "7"), ("--alpha", "45"),
                                   ("--mach", "")])
 def test_bad_arguments_exit_2_without_traceback(args):

@@ -49,6 +49,24 @@ def test_drag_loss_json_contract_for_the_chapter_case():
     assert all(rows[i][j] > rows[i + 1][j] for i in range(3) for j in range(6))
 
 
+def test_drag_loss_text_shows_the_grid_it_was_asked_for():
+    """The text form prints the culmination altitude of every (psi0, K) of the grid, the
+    same numbers as the JSON form, then the optimum and impulsive shot of each K."""
+    args = ("study", "drag-loss", "vehicles/chapter14_fig14_8.yaml", "--psi0", "1.5:10:6",
+            "--K", "0:30:4")
+    data = json.loads(run(*args, "--format", "json").stdout)
+    text = run(*args).stdout.splitlines()
+    grid = [line.split() for line in text[2:8]]
+    assert [float(row[0]) for row in grid] == pytest.approx(data["psi0"])
+    for j, row in enumerate(grid):
+        for i, cell in enumerate(row[1:]):
+            assert float(cell) == pytest.approx(data["culmination_altitude_m"][i][j] / 1e3,
+                                                rel=1e-3)
+    other = run("study", "drag-loss", "vehicles/chapter14_fig14_8.yaml", "--psi0", "2:3:2",
+                "--K", "0:30:4").stdout
+    assert other != "\n".join(text) + "\n"
+
+
 def test_drag_loss_bad_range_is_a_clear_error():
     done = run("study", "drag-loss", "vehicles/hpr_k650.yaml", "--K", "0:30:x")
     assert done.returncode == 2
