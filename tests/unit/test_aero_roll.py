@@ -9,6 +9,7 @@ polynomial integrand that it integrates exactly up to round-off) uses rel
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -287,84 +288,127 @@ def test_slender_roll_refuses_bad_input(count, tau):
 
 
 def test_roll_interference_over_mach():
-    """Slender up to M 1 and while the root's Mach cone holds the whole panel; faster, the
-    slender reduction on the cone's share only: F = 1 - (1 - F_slender) phi. Continuous,
-    monotone, towards 1 (independent panels) at high Mach."""
-    fin = fins()  # LE sweep 45 deg: the cone holds the panel up to beta = 1, M = sqrt(2)
+    """Slender up to M 1; from the fin theory's supersonic start the slender reduction on
+    the share phi only, F = 1 - (1 - F_slender) phi, with the same phi for forcing and
+    damping (so F_delta / F_p is slender theory's at every Mach); a smoothstep between.
+    Continuous, monotone, towards 1 (independent panels) at high Mach."""
+    from aerorep.aero.fins import supersonic_start_mach
+
+    fin = fins()
     slender = roll_interference_slender_body(fin.count, fin.body_radius / fin.semispan)
+    start = supersonic_start_mach(fin)
     mach = np.linspace(0.0, 6.0, 601)
     f_cant, f_rate = roll_interference_factor(fin, mach)
-    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
-    held = mach <= math.sqrt(2.0)
-    assert f_cant[held] == pytest.approx(slender[0], rel=EXACT)
-    assert f_rate[held] == pytest.approx(slender[1], rel=EXACT)
-    assert f_cant == pytest.approx(1.0 - (1.0 - slender[0]) * phi_cant, rel=EXACT)
-    assert f_rate == pytest.approx(1.0 - (1.0 - slender[1]) * phi_rate, rel=EXACT)
+    low, high = mach <= 1.0, mach >= start
+    assert f_cant[low] == pytest.approx(slender[0], rel=EXACT)
+    assert f_rate[low] == pytest.approx(slender[1], rel=EXACT)
+    phi = roll_junction_cone_fraction(fin, mach)
+    assert f_cant[high] == pytest.approx(1.0 - (1.0 - slender[0]) * phi[high], rel=EXACT)
+    assert f_rate[high] == pytest.approx(1.0 - (1.0 - slender[1]) * phi[high], rel=EXACT)
+    # one share for both: the steady roll rate's factor F_delta / F_p is slender theory's
+    share_cant = (1.0 - f_cant) / (1.0 - slender[0])
+    share_rate = (1.0 - f_rate) / (1.0 - slender[1])
+    assert share_cant == pytest.approx(share_rate, rel=1e-12)
     assert np.all(np.diff(f_cant) >= 0.0) and np.all(np.diff(f_rate) >= 0.0)
-    assert np.all(f_cant[~held] > slender[0]) and f_cant[-1] < 1.0
-    # continuous: no step larger than the steepest slope of phi allows on this grid
-    assert np.max(np.abs(np.diff(f_cant))) < 0.01
+    assert f_cant[-1] < 1.0 and f_cant[mach > 1.0].min() > slender[0]
+    assert np.max(np.abs(np.diff(f_cant))) < 0.01  # no step anywhere on this grid
     with pytest.raises(InputError):
         roll_interference_factor(fin, -0.5)
 
 
-def _cone_fraction_by_quadrature(fin, mach, power):
-    """phi by adaptive quadrature of the chord inside x >= beta y (the docstring's definition)."""
+def _cone_fraction_by_quadrature(fin, mach):
+    """phi by adaptive quadrature of the chord inside x >= x_0 + beta y (the docstring)."""
     cr, ct, s, r = fin.root_chord, fin.tip_chord, fin.span, fin.body_radius
-    beta = math.sqrt(max(mach * mach - 1.0, 0.0))
+    if mach <= 1.0:
+        return 1.0
+    beta = math.sqrt(mach * mach - 1.0)
+    t_le = fin.sweep / s
+    x0 = min(0.0, (t_le + beta) * s)
 
     def chord(y):
         return cr + (ct - cr) * y / s
 
     def inside(y):
-        x_le = fin.sweep * y / s
-        return max(0.0, x_le + chord(y) - max(x_le, beta * y))
+        x_le = t_le * y
+        return max(0.0, x_le + chord(y) - max(x_le, x0 + beta * y))
 
-    kinks = [y for y in (cr / max(beta - (fin.sweep - cr + ct) / s, 1e-300),) if 0 < y < s]
-    num = quad(lambda y: inside(y) * (r + y) ** power, 0.0, s, points=kinks or None,
+    def refined(flag, a, b):  # bisect a change of flag(y) on [a, b] to round-off
+        for _ in range(80):
+            mid = 0.5 * (a + b)
+            a, b = (mid, b) if flag(mid) == flag(a) else (a, mid)
+        return 0.5 * (a + b)
+
+    def flags(y):  # what changes at a kink of inside(y): which edge bounds it, and > 0
+        return (x0 + beta * y > t_le * y, inside(y) > 0.0)
+
+    ys = np.linspace(0.0, s, 2001)
+    breaks = [refined(flags, a, b) for a, b in itertools.pairwise(ys) if flags(a) != flags(b)]
+    num = quad(lambda y: inside(y) * (r + y), 0.0, s, limit=500, points=breaks or None,
                epsabs=0.0, epsrel=1e-12)[0]
-    den = quad(lambda y: chord(y) * (r + y) ** power, 0.0, s, epsabs=0.0, epsrel=1e-12)[0]
+    den = quad(lambda y: chord(y) * (r + y), 0.0, s, epsabs=0.0, epsrel=1e-12)[0]
     return num / den
 
 
-@pytest.mark.parametrize("mach", [0.5, 1.0, 1.3, 1.6, 2.0, 3.0, 4.5, 6.0])
+@pytest.mark.parametrize("mach", [0.5, 1.0, 1.02, 1.3, 1.6, 2.0, 3.0, 4.5, 6.0])
 @pytest.mark.parametrize("geometry", [
     {},                                                           # hpr_k650's swept trapezoid
     {"root": 0.2, "tip": 0.2, "sweep": 0.0},                      # rectangle
     {"root": 0.3, "tip": 0.0, "sweep": 0.3, "span": 0.15},        # delta, unswept trailing edge
     {"root": 0.1, "tip": 0.15, "sweep": -0.02, "span": 0.12},     # inverse taper, fwd sweep
+    {"root": 0.1, "tip": 0.05, "sweep": -0.05, "span": 0.1},      # forward sweep
 ])
 def test_cone_fraction_closed_form_against_quadrature(mach, geometry):
     fin = fins(**geometry)
-    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
-    assert float(phi_cant) == pytest.approx(_cone_fraction_by_quadrature(fin, mach, 1), rel=1e-9)
-    assert float(phi_rate) == pytest.approx(_cone_fraction_by_quadrature(fin, mach, 2), rel=1e-9)
+    phi = float(roll_junction_cone_fraction(fin, mach))
+    assert phi == pytest.approx(_cone_fraction_by_quadrature(fin, mach), rel=1e-8)
 
 
 def test_cone_fraction_rectangle_by_hand():
     """Unswept rectangle c x s, no body, c >= beta s: the chord inside is c - beta y, so
-    phi_delta = 1 - 2 beta s / (3 c) and phi_p = 1 - 3 beta s / (4 c)."""
+    phi = 1 - 2 beta s / (3 c)."""
     c, s, mach = 0.3, 0.1, 2.0
     beta = math.sqrt(mach * mach - 1.0)
     fin = fins(root=c, tip=c, sweep=0.0, span=s, radius=1e-9)
-    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
-    assert float(phi_cant) == pytest.approx(1.0 - 2.0 * beta * s / (3.0 * c), rel=1e-6)
-    assert float(phi_rate) == pytest.approx(1.0 - 3.0 * beta * s / (4.0 * c), rel=1e-6)
+    assert float(roll_junction_cone_fraction(fin, mach)) == pytest.approx(
+        1.0 - 2.0 * beta * s / (3.0 * c), rel=1e-6)
+
+
+def test_two_canted_panels_without_body_match_linear_theory():
+    """Two panels, no body, differential cant: an incidence step at the root. Linear
+    theory's conical solution inside the root's Mach cone gives (2/pi) arcsin(beta y / x)
+    of the strip loading (the step's half-plane solution, doubled, less the uniform part);
+    outside it, the strip loading. Weighted by y this is exactly F = 1 - phi / 2, the model
+    with the slender plane wing's F_delta = 1/2, while the cone is closed by the trailing
+    edge (c <= beta s)."""
+    from scipy.integrate import dblquad
+
+    c, s = 0.1, 0.2
+    fin = fins(count=2, root=c, tip=c, sweep=0.0, span=s, radius=1e-9)
+    for mach in (1.5, 2.0, 3.0):
+        beta = math.sqrt(mach * mach - 1.0)
+        assert c <= beta * s
+        deficit = dblquad(lambda y, x, b=beta: y * (1.0 - 2.0 / PI * math.asin(min(b * y / x, 1.0))),
+                          0.0, c, 0.0, lambda x, b=beta: x / b, epsabs=0.0, epsrel=1e-10)[0]
+        exact = 1.0 - deficit / (c * s * s / 2.0)
+        f_cant = float(roll_interference_factor(fin, mach)[0])
+        assert f_cant == pytest.approx(exact, rel=1e-6), mach
 
 
 def test_cone_fraction_limits():
-    """1 up to M 1 and while beta <= tan(LE sweep); falls monotonically towards 0 as the
-    cone narrows; the rate's share (weighted by xi^2) falls faster than the cant's (xi)."""
-    fin = fins()  # tan(LE sweep) = 1
-    mach = np.linspace(0.0, 6.0, 301)
-    phi_cant, phi_rate = roll_junction_cone_fraction(fin, mach)
-    held = np.sqrt(np.maximum(mach**2 - 1.0, 0.0)) <= 1.0
-    assert phi_cant[held] == pytest.approx(1.0, rel=EXACT)
-    assert np.all(np.diff(phi_cant) <= 0.0) and np.all(np.diff(phi_rate) <= 0.0)
-    assert np.all(phi_rate[~held] < phi_cant[~held])
-    huge = roll_junction_cone_fraction(fin, 1e4)
-    assert float(huge[0]) < 1e-3 and float(huge[1]) < 1e-3
-    assert np.shape(roll_junction_cone_fraction(fin, [[1.5, 2.0]])[0]) == (1, 2)
+    """1 up to M 1 and while beta <= tan(LE sweep), and for a forward-swept panel at every
+    M <= 1 (its tip leading edge lies ahead of the root); falls monotonically towards 0 as
+    the cone narrows; continuous in Mach."""
+    mach = np.linspace(0.0, 6.0, 3001)
+    for geometry in ({}, {"sweep": -0.05}, {"sweep": 0.0, "tip": 0.2}):
+        fin = fins(**geometry)
+        phi = roll_junction_cone_fraction(fin, mach)
+        t_le = fin.sweep / fin.span
+        held = (mach <= 1.0) | (np.sqrt(np.maximum(mach**2 - 1.0, 0.0)) <= t_le)
+        assert phi[held] == pytest.approx(1.0, rel=EXACT)
+        assert np.all(np.diff(phi) <= 1e-15)
+        assert np.max(np.abs(np.diff(phi[mach > 1.05]))) < 1e-2  # 0.002 Mach steps
+    assert float(roll_junction_cone_fraction(fins(), 1e4)) < 1e-3
+    assert np.shape(roll_junction_cone_fraction(fins(), [[1.5, 2.0]])) == (1, 2)
 
 
 @pytest.mark.parametrize("bad", [-0.1, math.nan, math.inf])

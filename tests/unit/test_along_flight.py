@@ -68,7 +68,8 @@ def test_roll_rate_follows_the_steady_rate_in_dense_air_and_keeps_its_spin_above
     q = 0.5 * samples["density_kg_m3"].to_numpy() * samples["speed_m_s"].to_numpy() ** 2
     dense = q > 0.3 * q.max()
     # 7 %: a first-order response lags a rising steady rate by tau dp_ss/dt; on the
-    # sounding rocket's boost (M 1.7, the rate still rising) that lag is 5.9 %
+    # sounding rocket's boost (M 1.7, the rate still rising) that lag is 5.5 % (3.4 % with
+    # independent panels faster than sound, whose damping is larger)
     np.testing.assert_allclose(p[dense], steady[dense], rtol=0.07)
     # near apogee the air is too thin to slow the spin the way the steady rate falls
     assert abs(p[-1]) > 2.0 * abs(steady[-1])

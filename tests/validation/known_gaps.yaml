@@ -53,9 +53,10 @@ sooy-finned-body/cp_vs_alpha peers: "RMS 0.23 calibre against DATCOM 97 0.10 and
 # sound the factor is kept only on the strips inside the Mach cone of the root leading edge
 # (aerorep.aero.roll.roll_junction_cone_fraction, since 2026-12-15), so it fades with Mach
 # as the readings do (measured C_l over aerorep's independent panels: 0.49-0.50 at M 1.2,
-# 0.67 at 1.5, 0.81-0.84 at 1.8, 0.87-0.89 at 2.3, 0.92 at 2.96; the factor 0.60, 0.69,
-# 0.76, 0.84, 0.89): the long model's supersonic points all pass since. At M 1.2 the
-# readings sit below even the slender-body value.
-arcas-robin-short-cant/cl_subsonic_transonic: "4 of 6 outside 0.02 + 10 %: +23 to +26 % at M 0.8-0.95 (the panel slope), +19 % at M 1.2 (below the slender-body value in the tunnel); M 0.6 +9 %, M 1.0 -0.4 %"
+# 0.67 at 1.5, 0.81-0.84 at 1.8, 0.87-0.89 at 2.3, 0.92 at 2.96; the factor 0.62, 0.69,
+# 0.76, 0.84, 0.89): the long model's supersonic points all pass since. At M 1.2, inside
+# the transonic bridge to the fin theory's supersonic start (M 1.39), the readings sit below
+# even the slender-body value (0.59).
+arcas-robin-short-cant/cl_subsonic_transonic: "4 of 6 outside 0.02 + 10 %: +23 to +26 % at M 0.8-0.95 (the panel slope), +24 % at M 1.2 (below the slender-body value in the tunnel); M 0.6 +9 %, M 1.0 -0.4 %"
 arcas-robin-short-cant/cl_supersonic: "1 of 5 outside 0.01 + 10 %: +42 % at M 4.63, where the short model's reading is 31 % below the long model's with the same fins (the long model's is within 1.4 %); M 1.8-3.96 within (-9.4 to -2.9 %)"
-arcas-robin-long-cant/cl_subsonic_transonic: "2 of 5 outside 0.02 + 10 %: +22 % at M 0.9, +23 % at M 1.2 (below the slender-body value in the tunnel); M 0.6, 0.8, 1.0 within (+0.4, +9, -4 %)"
+arcas-robin-long-cant/cl_subsonic_transonic: "2 of 5 outside 0.02 + 10 %: +22 % at M 0.9, +28 % at M 1.2 (below the slender-body value in the tunnel); M 0.6, 0.8, 1.0 within (+0.4, +9, -4 %)"

@@ -67,9 +67,9 @@ load is antisymmetric rather than the symmetric load of the panel's lift
 slope. :func:`roll_interference_slender_body` gives slender-body theory's
 ratio of the fin set's rolling moment (by cant, and by roll rate) to that
 of N independent panels, and :func:`roll_interference_factor` carries it
-over Mach: slender up to M 1; faster than sound only on the strips inside the
-Mach cone of the root leading edge, the only part of a panel that can feel the
-body and its neighbours (:func:`roll_junction_cone_fraction`).
+over Mach: slender up to M 1; in supersonic flow only on the strips that can
+feel the body and its neighbours, those inside the Mach cone of the root leading
+edge (:func:`roll_junction_cone_fraction`).
 """
 
 from __future__ import annotations
@@ -393,35 +393,35 @@ def roll_interference_slender_body(count: int, tau: float) -> tuple[float, float
     return tuple(f + (1.0 - f) * weight for f in top)
 
 
-def _moment_of_linear_chord(chord: float, slope: float, extent: float, radius: float,
-                            power: int) -> float:
-    """integral_0^Y (chord - slope y) (radius + y)^n dy, in closed form (z = radius + y)."""
+def _moment_of_linear_chord(chord: float, slope, start, end, radius: float) -> np.ndarray:
+    """integral_start^end (chord - slope y) (radius + y) dy, in closed form (z = radius + y)."""
     a = chord + slope * radius
-    z0, z1 = radius, radius + extent
-    return (a * (z1 ** (power + 1) - z0 ** (power + 1)) / (power + 1)
-            - slope * (z1 ** (power + 2) - z0 ** (power + 2)) / (power + 2))
+    z0, z1 = radius + start, radius + end
+    return a * (z1**2 - z0**2) / 2.0 - slope * (z1**3 - z0**3) / 3.0
 
 
-def roll_junction_cone_fraction(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]:
-    """Shares of a panel's strip rolling moments inside the Mach cone of its root leading edge.
+def roll_junction_cone_fraction(fin: FinSet, mach) -> np.ndarray:
+    """Share of a panel's strip roll forcing inside the region that can feel the junction.
 
-    In linear supersonic flow a point of a panel can feel the body, the other
-    panels and the panel's own root only if it lies inside the downstream Mach
-    cone of the root leading edge, where panel and body first meet (the domain
-    of dependence of the junction: nothing that the fin set disturbs lies
-    upstream of it). With x from the root leading edge and y the span from the
-    root, that is x >= beta y, beta = sqrt(M^2 - 1): the region NACA Report
-    1307's planar model uses the other way round, for the root region's
-    pressure carried onto the body (its eq. (22) and Fig. 9). Outside the cone
-    each strip carries exactly its isolated-panel load. The strip integrals of
-    the module notes weight a strip of chord c by xi = r + y for cant and by
-    xi^2 for roll rate, so the shares are
+    In linear supersonic flow a point of a panel can feel the body and the
+    other panels only if it lies downstream of the Mach cone of the first point
+    where the fin set's disturbance meets the body. With x from the root
+    leading edge and y the span from the root, beta = sqrt(M^2 - 1), that
+    region is x >= x_0 + beta y, with x_0 = 0 (the root leading edge) for a
+    swept-back or unswept leading edge, and x_0 = (tan Lambda_LE + beta) s < 0
+    for a forward-swept one while the tip leading edge's Mach line meets the
+    body ahead of the root (beta < -tan Lambda_LE); NACA Report 1307's planar
+    model uses the same Mach lines the other way round, for the root region's
+    pressure carried onto the body (its eq. (22)). Outside the region a panel's
+    linear-theory load is the isolated panel's. The strip forcing of the module
+    notes weights a strip of chord c by xi = r + y, so the share is
 
-        phi_delta = integral l_in xi dy / integral c xi dy,
-        phi_p     = integral l_in xi^2 dy / integral c xi^2 dy,
+        phi = integral l_in xi dy / integral c xi dy,
 
-    l_in(y) = max(0, x_te(y) - max(x_le(y), beta y)) the chord inside the cone.
-    For a trapezoid l_in is linear in y, so both are polynomials in closed form.
+    l_in(y) = max(0, x_te(y) - max(x_le(y), x_0 + beta y)) the chord inside;
+    l_in is piecewise linear in y for a trapezoid, so phi is in closed form. It is
+    a share of strip weight (the strips spread the panel's mean slope evenly),
+    not of the panel's own load distribution.
 
     Parameters
     ----------
@@ -433,12 +433,12 @@ def roll_junction_cone_fraction(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarr
 
     Returns
     -------
-    tuple of numpy.ndarray
-        phi_delta, phi_p [-], shaped like ``mach``: 1 up to the Mach number at which
-        the root leading edge's Mach line runs along the panel leading edge
-        (beta = tan Lambda_LE; 1 for every M <= 1), then falling towards 0 as
-        beta grows; continuous in Mach, with kinks where the Mach line crosses a
-        panel corner. Geometry only: which strips can feel the junction, not how much.
+    numpy.ndarray
+        phi [-], shaped like ``mach``: 1 for M <= 1 and while the cone holds the whole
+        panel (beta <= tan Lambda_LE), then falling towards 0 as beta grows;
+        continuous in Mach, with kinks where the Mach line crosses a panel corner.
+        The panel is taken on a cylinder of the fin's body radius: a root over a
+        boattail or a flare (whose junction starts elsewhere) is not modelled.
     """
     if not isinstance(fin, FinSet):
         raise InputError(f"fin must be a FinSet, got {type(fin).__name__}")
@@ -447,14 +447,22 @@ def roll_junction_cone_fraction(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarr
         raise InputError(f"mach must not be negative, got {mach!r}")
     cr, ct, s, r = fin.root_chord, fin.tip_chord, fin.span, fin.body_radius
     t_le = fin.sweep / s
-    t_te = t_le - (cr - ct) / s  # trailing edge x_te = c_r + t_te y
-    whole = [_moment_of_linear_chord(cr, (cr - ct) / s, s, r, n) for n in (1, 2)]
+    taper = (cr - ct) / s  # the chord is c_r - taper y, the trailing edge x = c_r + t_te y
+    t_te = t_le - taper
+    whole = _moment_of_linear_chord(cr, taper, 0.0, s, r)
     beta = np.sqrt(np.maximum(m * m - 1.0, 0.0))
-    slope = beta - t_te  # where the cone line lies behind the LE, l_in = c_r - slope y
-    extent = np.where(slope > 0.0, np.minimum(s, cr / np.where(slope > 0.0, slope, 1.0)), s)
-    held = beta <= t_le  # the cone holds the whole panel
-    return tuple(np.where(held, 1.0, _moment_of_linear_chord(cr, slope, extent, r, n) / w)
-                 for n, w in zip((1, 2), whole))
+    x0 = np.minimum(0.0, (t_le + beta) * s)
+    # the region's edge x_0 + beta y lies ahead of the leading edge (whole chord inside)
+    # up to y_1, behind it beyond; ahead everywhere when the cone holds the whole panel
+    ahead = beta <= t_le
+    gap = np.where(ahead, 1.0, beta - t_le)
+    y1 = np.where(ahead, s, np.clip(-x0 / gap, 0.0, s))
+    # behind y_1 the chord inside is c_r - x_0 - (beta - t_te) y, down to 0 at y_2
+    slope = beta - t_te
+    y2 = np.where(slope > 0.0, np.clip((cr - x0) / np.where(slope > 0.0, slope, 1.0), y1, s), s)
+    inside = (_moment_of_linear_chord(cr, taper, 0.0, y1, r)
+              + _moment_of_linear_chord(cr - x0, slope, y1, y2, r))
+    return np.where(m <= 1.0, 1.0, np.minimum(inside / whole, 1.0))
 
 
 def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]:
@@ -467,22 +475,35 @@ def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]
       tends to 1 (lifting-line strips), so for panels of A = 2 s_e^2 / A_panel
       above about 3 it over-reduces C_l_delta and C_l_p alike (their ratio,
       the steady roll rate, stays within 2 % of the strips' for four fins);
-    * faster than sound: the slender-body reduction on the strips inside the
-      Mach cone of the root leading edge and none outside it,
+    * from the first Mach number of aerorep's linear supersonic fin theory,
+      :func:`aerorep.aero.fins.supersonic_start_mach`: the slender-body reduction
+      on the part of the strips that can feel the body and the other panels and
+      none on the rest,
 
           F = 1 - (1 - F_slender) phi,
 
-      phi the cone's share of the strip moment, :func:`roll_junction_cone_fraction`.
-      Outside the cone a strip cannot feel the body or the other panels (linear
-      theory's domain of dependence), so there the strips are exact; inside it
-      aerorep takes the slender-body ratio, its approximation (no supersonic
-      theory of a cruciform's interference in roll is implemented). F is
-      F_slender while the cone holds the whole panel (beta <= tan Lambda_LE),
-      continuous in Mach, and tends to 1 (independent panels) as the cone
-      narrows. Against the Arcas Robin cant runs (TN D-4013/4014, validation
-      cases arcas-robin-*-cant) the measured C_l over the independent strips is
-      0.49-0.50, 0.67, 0.81-0.84, 0.87-0.89 and 0.92 at Mach 1.2, 1.5, 1.8, 2.3
-      and 2.96, and this F 0.60, 0.69, 0.76, 0.84 and 0.89: nothing was fitted.
+      phi the share of :func:`roll_junction_cone_fraction` (linear theory's domain
+      of dependence). Taking the slender-body ratio inside that region is aerorep's
+      approximation: no supersonic theory of a cruciform's interference in roll is
+      implemented. In one limit it is exact: two panels without a body, canted
+      (an incidence step at the root), whose conical linear-theory loading
+      (2/pi) arcsin(beta y / x) inside the cone is, weighted by y, half the strip
+      loading there, as the slender plane wing's F_delta = 1/2 says (unit tests);
+    * between Mach 1 and that Mach number (transonic: disturbances still reach
+      upstream) phi falls from 1 to its value there with a smoothstep in Mach.
+
+    The damping takes the forcing's share phi (weighting xi) too, so that F_delta /
+    F_p, the steady roll rate's factor, stays slender-body theory's at every Mach.
+    Roll damping is not measured here, and the in-cone slender ratio has no support
+    for it: a rolling plane wing without a body has an incidence continuous across
+    the root, and linear theory gives it the strips' damping (F_p = 1) where this gives
+    1 - phi / 2. Highly swept panels keep phi = 1 (and F_slender) up to
+    beta = tan Lambda_LE (M 2 at 60 deg, 2.9 at 70 deg): not validated there.
+    Against the Arcas Robin cant runs (TN D-4013/4014, validation cases
+    arcas-robin-*-cant) the measured C_l over the independent strips is 0.49-0.50,
+    0.67, 0.81-0.84, 0.87-0.89 and 0.92 at Mach 1.2, 1.5, 1.8, 2.3 and 2.96, and
+    this F_delta 0.62, 0.69, 0.76, 0.84 and 0.89; the form was chosen with those
+    readings in view, but nothing in it is fitted.
 
     Parameters
     ----------
@@ -494,18 +515,22 @@ def roll_interference_factor(fin: FinSet, mach) -> tuple[np.ndarray, np.ndarray]
     -------
     tuple of numpy.ndarray
         F_delta and F_p [-], shaped like ``mach``, for :func:`roll_forcing_cant`
-        and :func:`roll_damping`. Roll damping is not measured here; its factor
-        rests on the same argument with the xi^2 weighting of the rate's strips.
+        and :func:`roll_damping`; continuous in Mach.
     """
+    from aerorep.aero import fins as fin_aero
+
     if not isinstance(fin, FinSet):
         raise InputError(f"fin must be a FinSet, got {type(fin).__name__}")
     m = _array("mach", mach)
     if np.any(m < 0.0):
         raise InputError(f"mach must not be negative, got {mach!r}")
     f_cant, f_rate = roll_interference_slender_body(fin.count, fin.body_radius / fin.semispan)
-    phi_cant, phi_rate = roll_junction_cone_fraction(fin, m)
-    return (np.asarray(1.0 - (1.0 - f_cant) * phi_cant),
-            np.asarray(1.0 - (1.0 - f_rate) * phi_rate))
+    start = fin_aero.supersonic_start_mach(fin)
+    phi_start = float(roll_junction_cone_fraction(fin, start))
+    x = np.clip((m - 1.0) / (start - 1.0), 0.0, 1.0)
+    bridge = 1.0 + (phi_start - 1.0) * x * x * (3.0 - 2.0 * x)
+    phi = np.where(m >= start, roll_junction_cone_fraction(fin, np.maximum(m, start)), bridge)
+    return (np.asarray(1.0 - (1.0 - f_cant) * phi), np.asarray(1.0 - (1.0 - f_rate) * phi))
 
 
 # -- linear rolling ----------------------------------------------------------------------------
