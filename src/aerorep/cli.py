@@ -298,6 +298,11 @@ def _configuration(vehicle, number: int):
     return vehicle.configurations[number - 1]
 
 
+#: Suffixes of the files aerorep reads (vehicle files, OpenRocket designs, motor curves):
+#: a ``--csv`` output never replaces one (``aerorep fly --csv v.yaml`` would lose a vehicle).
+_READ_SUFFIXES = (".yaml", ".yml", ".ork", ".eng", ".rse")
+
+
 def _check_output_file(out: Path, inputs, *, force: bool | None, option: str,
                        renames: bool = True) -> None:
     """Refuse an output file that would replace an input or that lies in a missing folder;
@@ -314,6 +319,10 @@ def _check_output_file(out: Path, inputs, *, force: bool | None, option: str,
             if Path(given).exists() and out.exists() and os.path.samefile(out, given):
                 raise InputError("is an input of this command; it would be overwritten",
                                  file=out, key=option, expected="another output file")
+        if option == "--csv" and out.suffix.lower() in _READ_SUFFIXES:
+            raise InputError(f"exists and is a {out.suffix} file, of a kind aerorep reads, not "
+                             "the CSV it writes; it is not replaced", file=out, key=option,
+                             expected="a new file or an existing .csv")
         if renames and (out.is_symlink() or not out.is_file()):
             raise InputError("exists and is not a regular file (a folder, device, fifo or "
                              "link), which aerorep does not replace", file=out, key=option,

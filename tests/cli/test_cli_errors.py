@@ -422,3 +422,12 @@ def test_a_sweep_value_that_is_not_finite_is_refused_by_name():
     result = run("sweep", "-q", "--vary", "fins[0].span=nan:0.06:2", str(GOOD))
     assert result.returncode == 2, result.stderr
     assert "fins[0].span: must be finite, got 'nan'" in result.stderr
+
+
+def test_a_csv_output_never_replaces_a_vehicle_file(tmp_path):
+    other = tmp_path / "other.yaml"
+    other.write_text(good_text(), encoding="utf-8")
+    result = run("fly", str(GOOD), "--csv", str(other))
+    assert result.returncode == 2, result.stderr
+    assert "--csv" in result.stderr and "not replaced" in result.stderr
+    assert other.read_text(encoding="utf-8") == good_text()
