@@ -23,8 +23,9 @@ def read_drag_table(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Read a drag table: two columns Mach, C_D, comma or white-space separated.
 
     One header line of text (its first field not a number) is skipped; ``#``
-    starts a comment; any other field that is not a number is an error naming it. Mach must rise
-    strictly from >= 0 and C_D be positive and finite.
+    starts a comment; any other field that is not a number is an error naming
+    it and its line. Mach must rise strictly from >= 0 and C_D be positive and
+    finite.
     """
     path = Path(path)
     try:
